@@ -1,0 +1,131 @@
+/* FMI 2.0 Co-Simulation C ABI (types, callbacks, function types and prototypes),
+ * written from the text of the FMI 2.0.x standard, sections 2.1 and 4.2.
+ * Shared by the export layer (units) and the importer (master). */
+#ifndef AVCOSIM_FMI2_ABI_H
+#define AVCOSIM_FMI2_ABI_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define fmi2Version "2.0"
+#define fmi2TypesPlatform "default"
+
+typedef void* fmi2Component;
+typedef void* fmi2ComponentEnvironment;
+typedef void* fmi2FMUstate;
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Integer;
+typedef int fmi2Boolean;
+typedef char fmi2Char;
+typedef const fmi2Char* fmi2String;
+typedef char fmi2Byte;
+
+#define fmi2True 1
+#define fmi2False 0
+
+typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
+typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
+typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
+
+typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String instanceName, fmi2Status,
+                                   fmi2String category, fmi2String message, ...);
+typedef void* (*fmi2CallbackAllocateMemory)(size_t, size_t);
+typedef void (*fmi2CallbackFreeMemory)(void*);
+typedef void (*fmi2StepFinished)(fmi2ComponentEnvironment, fmi2Status);
+
+typedef struct {
+    fmi2CallbackLogger logger;
+    fmi2CallbackAllocateMemory allocateMemory;
+    fmi2CallbackFreeMemory freeMemory;
+    fmi2StepFinished stepFinished;
+    fmi2ComponentEnvironment componentEnvironment;
+} fmi2CallbackFunctions;
+
+/* Function types: the importer resolves symbols of these types by name. */
+typedef const char* fmi2GetTypesPlatformTYPE(void);
+typedef const char* fmi2GetVersionTYPE(void);
+typedef fmi2Status fmi2SetDebugLoggingTYPE(fmi2Component, fmi2Boolean, size_t, const fmi2String[]);
+typedef fmi2Component fmi2InstantiateTYPE(fmi2String, fmi2Type, fmi2String, fmi2String,
+                                          const fmi2CallbackFunctions*, fmi2Boolean, fmi2Boolean);
+typedef void fmi2FreeInstanceTYPE(fmi2Component);
+typedef fmi2Status fmi2SetupExperimentTYPE(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real);
+typedef fmi2Status fmi2EnterInitializationModeTYPE(fmi2Component);
+typedef fmi2Status fmi2ExitInitializationModeTYPE(fmi2Component);
+typedef fmi2Status fmi2TerminateTYPE(fmi2Component);
+typedef fmi2Status fmi2ResetTYPE(fmi2Component);
+typedef fmi2Status fmi2GetRealTYPE(fmi2Component, const fmi2ValueReference[], size_t, fmi2Real[]);
+typedef fmi2Status fmi2GetIntegerTYPE(fmi2Component, const fmi2ValueReference[], size_t, fmi2Integer[]);
+typedef fmi2Status fmi2GetBooleanTYPE(fmi2Component, const fmi2ValueReference[], size_t, fmi2Boolean[]);
+typedef fmi2Status fmi2GetStringTYPE(fmi2Component, const fmi2ValueReference[], size_t, fmi2String[]);
+typedef fmi2Status fmi2SetRealTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Real[]);
+typedef fmi2Status fmi2SetIntegerTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Integer[]);
+typedef fmi2Status fmi2SetBooleanTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2Boolean[]);
+typedef fmi2Status fmi2SetStringTYPE(fmi2Component, const fmi2ValueReference[], size_t, const fmi2String[]);
+typedef fmi2Status fmi2GetFMUstateTYPE(fmi2Component, fmi2FMUstate*);
+typedef fmi2Status fmi2SetFMUstateTYPE(fmi2Component, fmi2FMUstate);
+typedef fmi2Status fmi2FreeFMUstateTYPE(fmi2Component, fmi2FMUstate*);
+typedef fmi2Status fmi2SerializedFMUstateSizeTYPE(fmi2Component, fmi2FMUstate, size_t*);
+typedef fmi2Status fmi2SerializeFMUstateTYPE(fmi2Component, fmi2FMUstate, fmi2Byte[], size_t);
+typedef fmi2Status fmi2DeSerializeFMUstateTYPE(fmi2Component, const fmi2Byte[], size_t, fmi2FMUstate*);
+typedef fmi2Status fmi2GetDirectionalDerivativeTYPE(fmi2Component, const fmi2ValueReference[], size_t,
+                                                    const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[]);
+/* Co-Simulation only */
+typedef fmi2Status fmi2SetRealInputDerivativesTYPE(fmi2Component, const fmi2ValueReference[], size_t,
+                                                   const fmi2Integer[], const fmi2Real[]);
+typedef fmi2Status fmi2GetRealOutputDerivativesTYPE(fmi2Component, const fmi2ValueReference[], size_t,
+                                                    const fmi2Integer[], fmi2Real[]);
+typedef fmi2Status fmi2DoStepTYPE(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+typedef fmi2Status fmi2CancelStepTYPE(fmi2Component);
+typedef fmi2Status fmi2GetStatusTYPE(fmi2Component, const fmi2StatusKind, fmi2Status*);
+typedef fmi2Status fmi2GetRealStatusTYPE(fmi2Component, const fmi2StatusKind, fmi2Real*);
+typedef fmi2Status fmi2GetIntegerStatusTYPE(fmi2Component, const fmi2StatusKind, fmi2Integer*);
+typedef fmi2Status fmi2GetBooleanStatusTYPE(fmi2Component, const fmi2StatusKind, fmi2Boolean*);
+typedef fmi2Status fmi2GetStringStatusTYPE(fmi2Component, const fmi2StatusKind, fmi2String*);
+
+#if defined(AVCOSIM_FMI2_EXPORT)
+#define AVCOSIM_FMI2_API __attribute__((visibility("default")))
+AVCOSIM_FMI2_API fmi2GetTypesPlatformTYPE fmi2GetTypesPlatform;
+AVCOSIM_FMI2_API fmi2GetVersionTYPE fmi2GetVersion;
+AVCOSIM_FMI2_API fmi2SetDebugLoggingTYPE fmi2SetDebugLogging;
+AVCOSIM_FMI2_API fmi2InstantiateTYPE fmi2Instantiate;
+AVCOSIM_FMI2_API fmi2FreeInstanceTYPE fmi2FreeInstance;
+AVCOSIM_FMI2_API fmi2SetupExperimentTYPE fmi2SetupExperiment;
+AVCOSIM_FMI2_API fmi2EnterInitializationModeTYPE fmi2EnterInitializationMode;
+AVCOSIM_FMI2_API fmi2ExitInitializationModeTYPE fmi2ExitInitializationMode;
+AVCOSIM_FMI2_API fmi2TerminateTYPE fmi2Terminate;
+AVCOSIM_FMI2_API fmi2ResetTYPE fmi2Reset;
+AVCOSIM_FMI2_API fmi2GetRealTYPE fmi2GetReal;
+AVCOSIM_FMI2_API fmi2GetIntegerTYPE fmi2GetInteger;
+AVCOSIM_FMI2_API fmi2GetBooleanTYPE fmi2GetBoolean;
+AVCOSIM_FMI2_API fmi2GetStringTYPE fmi2GetString;
+AVCOSIM_FMI2_API fmi2SetRealTYPE fmi2SetReal;
+AVCOSIM_FMI2_API fmi2SetIntegerTYPE fmi2SetInteger;
+AVCOSIM_FMI2_API fmi2SetBooleanTYPE fmi2SetBoolean;
+AVCOSIM_FMI2_API fmi2SetStringTYPE fmi2SetString;
+AVCOSIM_FMI2_API fmi2GetFMUstateTYPE fmi2GetFMUstate;
+AVCOSIM_FMI2_API fmi2SetFMUstateTYPE fmi2SetFMUstate;
+AVCOSIM_FMI2_API fmi2FreeFMUstateTYPE fmi2FreeFMUstate;
+AVCOSIM_FMI2_API fmi2SerializedFMUstateSizeTYPE fmi2SerializedFMUstateSize;
+AVCOSIM_FMI2_API fmi2SerializeFMUstateTYPE fmi2SerializeFMUstate;
+AVCOSIM_FMI2_API fmi2DeSerializeFMUstateTYPE fmi2DeSerializeFMUstate;
+AVCOSIM_FMI2_API fmi2GetDirectionalDerivativeTYPE fmi2GetDirectionalDerivative;
+AVCOSIM_FMI2_API fmi2SetRealInputDerivativesTYPE fmi2SetRealInputDerivatives;
+AVCOSIM_FMI2_API fmi2GetRealOutputDerivativesTYPE fmi2GetRealOutputDerivatives;
+AVCOSIM_FMI2_API fmi2DoStepTYPE fmi2DoStep;
+AVCOSIM_FMI2_API fmi2CancelStepTYPE fmi2CancelStep;
+AVCOSIM_FMI2_API fmi2GetStatusTYPE fmi2GetStatus;
+AVCOSIM_FMI2_API fmi2GetRealStatusTYPE fmi2GetRealStatus;
+AVCOSIM_FMI2_API fmi2GetIntegerStatusTYPE fmi2GetIntegerStatus;
+AVCOSIM_FMI2_API fmi2GetBooleanStatusTYPE fmi2GetBooleanStatus;
+AVCOSIM_FMI2_API fmi2GetStringStatusTYPE fmi2GetStringStatus;
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
