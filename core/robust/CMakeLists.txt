@@ -1,0 +1,9 @@
+# Robust-control numerics on top of SLICOT and LAPACK (SLICOT is called from here only).
+add_library(avcosim_robust STATIC
+  slicot.cpp
+  stability.cpp
+  frequency_response.cpp
+  peak_gain.cpp
+)
+target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)

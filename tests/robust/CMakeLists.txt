@@ -1,0 +1,6 @@
+# One executable per area of core/robust.
+foreach(area peak_gain)
+  add_executable(robust_${area}_test ${area}_test.cpp)
+  target_link_libraries(robust_${area}_test PRIVATE avcosim_robust GTest::gtest_main)
+  add_test(NAME robust.${area} COMMAND robust_${area}_test)
+endforeach()
