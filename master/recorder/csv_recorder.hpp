@@ -1,0 +1,34 @@
+// Writes one CSV row per communication point: header "time,<names>", values as %.17g so that
+// every double reads back bit for bit. Rows go through a stdio buffer; the file is flushed by
+// flush() and on destruction, so an error mid-run keeps every row written before it.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace avcosim::master {
+
+class CsvRecorder {
+public:
+    // Throws std::runtime_error when the file cannot be created.
+    CsvRecorder(const std::filesystem::path& file, const std::vector<std::string>& columnNames);
+    ~CsvRecorder();
+    CsvRecorder(const CsvRecorder&) = delete;
+    CsvRecorder& operator=(const CsvRecorder&) = delete;
+
+    // values.size() must equal the number of columns after time. Throws on a write error.
+    void writeRow(double time, std::span<const double> values);
+    void flush();
+    std::size_t columns() const { return columns_; }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+    std::FILE* file_ = nullptr;
+    std::size_t columns_;
+};
+
+}  // namespace avcosim::master

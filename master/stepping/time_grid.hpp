@@ -1,0 +1,29 @@
+// Communication points on an integer grid: t_n = t0 + n*h, the last step shortened so that the
+// final point is exactly the stop time. Computing t_n from n (never by adding h repeatedly)
+// keeps millions of steps free of drift.
+#pragma once
+
+#include <cstdint>
+
+namespace avcosim::master {
+
+class TimeGrid {
+public:
+    // Throws std::invalid_argument unless h > 0 and stop > start (all finite).
+    TimeGrid(double startTime, double stopTime, double stepSize);
+
+    std::int64_t steps() const { return steps_; }  // number of doStep calls
+    double startTime() const { return start_; }
+    double stopTime() const { return stop_; }
+    double nominalStep() const { return step_; }
+    // Communication point n, 0 <= n <= steps(); point steps() is the stop time exactly.
+    double time(std::int64_t n) const;
+    // Length of the step from point n to point n + 1.
+    double stepLength(std::int64_t n) const { return time(n + 1) - time(n); }
+
+private:
+    double start_, stop_, step_;
+    std::int64_t steps_;
+};
+
+}  // namespace avcosim::master

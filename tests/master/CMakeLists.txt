@@ -1,0 +1,9 @@
+# Master tests: pieces without FMUs first, then end to end through the packed FMUs.
+add_executable(test_master_base
+  time_grid_test.cpp
+  step_order_test.cpp
+  ssd_test.cpp
+  csv_test.cpp)
+target_link_libraries(test_master_base PRIVATE avcosim_master_base GTest::gtest_main)
+add_test(NAME master_base COMMAND test_master_base)
+target_compile_definitions(test_master_base PRIVATE AVCOSIM_SYSTEMS_DIR="${PROJECT_SOURCE_DIR}/master/systems")

@@ -1,0 +1,66 @@
+#include "recorder/csv_recorder.hpp"
+#include "recorder/csv_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace avcosim::master {
+namespace {
+
+std::filesystem::path tempFile(const std::string& name) {
+    return std::filesystem::temp_directory_path() / ("avcosim_csv_test_" + std::to_string(::getpid()) + name);
+}
+
+TEST(Csv, ValuesRoundTripBitForBit) {
+    const auto file = tempFile("roundtrip.csv");
+    const double awkward[] = {0.1, -1.0 / 3.0, 6.02214076e23};
+    {
+        CsvRecorder rec(file, {"a", "b", "c"});
+        rec.writeRow(0.0, awkward);
+        rec.writeRow(std::nextafter(1.0, 2.0), awkward);
+    }
+    const auto table = CsvTable::read(file);
+    EXPECT_EQ(table.names(), (std::vector<std::string>{"time", "a", "b", "c"}));
+    ASSERT_EQ(table.rows(), 2u);
+    EXPECT_EQ(table.column("b")[1], -1.0 / 3.0);
+    EXPECT_EQ(table.column("time")[1], std::nextafter(1.0, 2.0));
+    std::filesystem::remove(file);
+}
+
+TEST(Csv, FlushedRowsAreOnDiskWhileTheRecorderIsOpen) {
+    const auto file = tempFile("flush.csv");
+    CsvRecorder rec(file, {"x"});
+    const double one[] = {1.0};
+    rec.writeRow(0.0, one);
+    rec.flush();
+    EXPECT_EQ(CsvTable::read(file).rows(), 1u);
+    std::filesystem::remove(file);
+}
+
+TEST(Csv, WrongRowLengthAndUnknownColumnAreErrors) {
+    const auto file = tempFile("bad.csv");
+    {
+        std::ofstream out(file);
+        out << "time,x\n0,1\n0.1\n";
+    }
+    EXPECT_THROW(CsvTable::read(file), std::runtime_error);
+    {
+        std::ofstream out(file);
+        out << "time,x\n0,1\n";
+    }
+    try {
+        (void)CsvTable::read(file).column("y");
+        FAIL() << "no error for an unknown column";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("columns: time, x"), std::string::npos) << e.what();
+    }
+    CsvRecorder rec(file, {"x"});
+    const double two[] = {1.0, 2.0};
+    EXPECT_THROW(rec.writeRow(0.0, two), std::logic_error);
+    std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace avcosim::master
