@@ -4,6 +4,8 @@ add_library(avcosim_robust STATIC
   stability.cpp
   frequency_response.cpp
   peak_gain.cpp
+  central_controller.cpp
+  hinf_synthesis.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)

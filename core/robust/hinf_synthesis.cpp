@@ -1,0 +1,168 @@
+#include "hinf_synthesis.hpp"
+
+#include "central_controller.hpp"
+#include "lti/interconnect.hpp"
+#include "peak_gain.hpp"
+#include "stability.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace avcosim::robust {
+
+namespace {
+
+// Rank of m relative to its largest singular value, with SB10FD's threshold sqrt(eps).
+Eigen::Index numericalRank(const Eigen::MatrixXd& m) {
+    if (m.size() == 0) return 0;
+    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+    const double threshold = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, s(0));
+    return (s.array() > threshold).count();
+}
+
+std::vector<std::string> numbered(const std::string& stem, Eigen::Index count) {
+    std::vector<std::string> names;
+    for (Eigen::Index i = 0; i < count; ++i) names.push_back(stem + std::to_string(i + 1));
+    return names;
+}
+
+// Inserts `rows` new error outputs (before the measurements) and `cols` new disturbance inputs
+// (before the controls) with the given D blocks; the new signals are named when P's are.
+lti::StateSpace insertChannels(const lti::StateSpace& P, const PlantPartition& part, Eigen::Index rows,
+                               const Eigen::MatrixXd& newErrorsD, Eigen::Index cols, const Eigen::MatrixXd& newInputsD) {
+    const Eigen::Index n = P.states(), nz = part.errors, nw = part.disturbances;
+    lti::StateSpace R;
+    R.A = P.A;
+    R.B.setZero(n, P.B.cols() + cols);
+    R.B.leftCols(nw) = P.B.leftCols(nw);
+    R.B.rightCols(part.controls) = P.B.rightCols(part.controls);
+    R.C.setZero(P.C.rows() + rows, n);
+    R.C.topRows(nz) = P.C.topRows(nz);
+    R.C.bottomRows(part.measurements) = P.C.bottomRows(part.measurements);
+    R.D.setZero(R.C.rows(), R.B.cols());
+    auto keepColumns = [&](const Eigen::MatrixXd& fromRows, Eigen::Index at, Eigen::Index count, Eigen::Index srcAt) {
+        R.D.block(at, 0, count, nw) = fromRows.block(srcAt, 0, count, nw);
+        R.D.block(at, nw + cols, count, part.controls) = fromRows.block(srcAt, nw, count, part.controls);
+    };
+    keepColumns(P.D, 0, nz, 0);
+    keepColumns(P.D, nz + rows, part.measurements, nz);
+    R.D.middleRows(nz, rows) = newErrorsD;       // rows x all inputs of R
+    R.D.middleCols(nw, cols) = newInputsD;       // all outputs of R x cols
+    if (!P.inputs.empty()) {
+        R.inputs.assign(P.inputs.begin(), P.inputs.begin() + nw);
+        for (auto& name : numbered("regularization_noise", cols)) R.inputs.push_back(name);
+        R.inputs.insert(R.inputs.end(), P.inputs.end() - part.controls, P.inputs.end());
+    }
+    if (!P.outputs.empty()) {
+        R.outputs.assign(P.outputs.begin(), P.outputs.begin() + nz);
+        for (auto& name : numbered("regularization_error", rows)) R.outputs.push_back(name);
+        R.outputs.insert(R.outputs.end(), P.outputs.end() - part.measurements, P.outputs.end());
+    }
+    return R;
+}
+
+// Makes D12 full column rank and D21 full row rank when they are not, or explains the failure.
+lti::StateSpace regularize(const lti::StateSpace& P, const PlantPartition& part, double epsilon, std::string& note) {
+    const Eigen::MatrixXd D12 = P.D.block(0, part.disturbances, part.errors, part.controls);
+    const Eigen::MatrixXd D21 = P.D.block(part.errors, 0, part.measurements, part.disturbances);
+    const bool d12Deficient = numericalRank(D12) < part.controls;
+    const bool d21Deficient = numericalRank(D21) < part.measurements;
+    if (!d12Deficient && !d21Deficient) return P;
+    if (!(epsilon > 0.0)) {
+        throw std::invalid_argument(
+            d12Deficient ? "H-infinity synthesis: D12 (controls -> errors) has rank " + std::to_string(numericalRank(D12)) +
+                               " < " + std::to_string(part.controls) +
+                               " controls: every control must reach an error directly (add a control weight), "
+                               "or set HinfOptions::regularization"
+                         : "H-infinity synthesis: D21 (disturbances -> measurements) has rank " +
+                               std::to_string(numericalRank(D21)) + " < " + std::to_string(part.measurements) +
+                               " measurements: every measurement needs its own direct noise, or set "
+                               "HinfOptions::regularization");
+    }
+    const Eigen::Index rows = d12Deficient ? part.controls : 0;
+    const Eigen::Index cols = d21Deficient ? part.measurements : 0;
+    // New errors epsilon * u; new disturbances epsilon * noise on every measurement.
+    Eigen::MatrixXd newErrors = Eigen::MatrixXd::Zero(rows, part.disturbances + cols + part.controls);
+    newErrors.rightCols(part.controls).diagonal().setConstant(epsilon);
+    Eigen::MatrixXd newInputs = Eigen::MatrixXd::Zero(part.errors + rows + part.measurements, cols);
+    if (cols > 0) newInputs.bottomRows(part.measurements).diagonal().setConstant(epsilon);
+    note = std::string(d12Deficient ? "D12 rank deficient: errors epsilon*u appended" : "") +
+           (d12Deficient && d21Deficient ? "; " : "") +
+           (d21Deficient ? "D21 rank deficient: noise inputs epsilon*I on the measurements appended" : "") +
+           " (epsilon = " + std::to_string(epsilon) + ")";
+    return insertChannels(P, part, rows, newErrors, cols, newInputs);
+}
+
+struct Verified {
+    lti::StateSpace controller, closedLoop;
+    PeakGain byAb13dd;
+    double bySweep = 0.0;
+};
+
+}  // namespace
+
+HinfResult hinfSynthesis(const lti::StateSpace& plant, int nMeasurements, int nControls, const HinfOptions& options) {
+    if (!(options.relativeGammaTolerance > 0.0) || !(options.initialGamma > 0.0) ||
+        !(options.maxGamma > options.minGamma) || !(options.minGamma > 0.0) || !(options.normTolerance >= 0.0))
+        throw std::invalid_argument("hinfSynthesis: inconsistent options");
+    HinfResult result;
+    const lti::StateSpace P =
+        regularize(plant, partitionPlant(plant, nMeasurements, nControls), options.regularization, result.regularization);
+
+    // A level is achieved when the central controller exists and its closed loop passes both checks.
+    auto attempt = [&](double gamma) -> std::optional<Verified> {
+        ++result.iterations;
+        CentralController central = centralController(P, nMeasurements, nControls, gamma);
+        if (!central.admissible) return std::nullopt;
+        Verified v;
+        v.closedLoop = lti::lowerLft(P, central.controller, nMeasurements, nControls);
+        if (!v.closedLoop.A.allFinite() || spectralAbscissa(v.closedLoop.A) >= -options.stabilityMargin)
+            return std::nullopt;
+        v.byAb13dd = hinfNorm(v.closedLoop);
+        v.bySweep = peakGainBySweep(v.closedLoop).gain;
+        const double bound = gamma * (1.0 + options.normTolerance);
+        if (v.byAb13dd.gain > bound || v.bySweep > bound) return std::nullopt;
+        v.controller = std::move(central.controller);
+        return v;
+    };
+
+    // Bracket: `upper` achieved, `lower` not (or zero), growing or shrinking by factors of 10.
+    double upper = options.initialGamma, lower = 0.0;
+    std::optional<Verified> best = attempt(upper);
+    while (!best) {
+        lower = upper;
+        upper *= 10.0;
+        if (upper > options.maxGamma)
+            throw std::runtime_error("hinfSynthesis: no stabilizing controller achieves gamma <= " +
+                                     std::to_string(options.maxGamma));
+        best = attempt(upper);
+    }
+    while (lower == 0.0 && upper > options.minGamma) {
+        auto smaller = attempt(upper / 10.0);
+        if (!smaller) { lower = upper / 10.0; break; }
+        upper /= 10.0;
+        best = std::move(smaller);
+    }
+    // Geometric bisection: the level spans decades before convergence.
+    while (lower > 0.0 && upper / lower - 1.0 > options.relativeGammaTolerance) {
+        const double middle = std::sqrt(upper * lower);
+        if (auto v = attempt(middle)) {
+            upper = middle;
+            best = std::move(v);
+        } else {
+            lower = middle;
+        }
+    }
+    result.controller = std::move(best->controller);
+    result.closedLoop = std::move(best->closedLoop);
+    result.gamma = upper;
+    result.gammaLowerBound = lower;
+    result.closedLoopNormAb13dd = best->byAb13dd.gain;
+    result.closedLoopNormSweep = best->bySweep;
+    result.peakFrequency = best->byAb13dd.frequency;
+    return result;
+}
+
+}  // namespace avcosim::robust
