@@ -1,0 +1,11 @@
+# The three-cart structure (URDF + extension) and its models; FMI-free, used by the plant unit
+# and by the master's studies.
+add_library(avcosim_plant_model STATIC
+  structure.cpp
+  structure_loader.cpp
+  linear_models.cpp
+  plant_dynamics.cpp)
+target_include_directories(avcosim_plant_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(avcosim_plant_model
+  PUBLIC avcosim_lti
+  PRIVATE avcosim_urdfdom tinyxml2::tinyxml2)
