@@ -90,6 +90,7 @@ public:
     void doubles(std::vector<double>& v);
     void text(std::string& s);
     bool atEnd() const { return pos_ == size_; }
+    std::size_t remaining() const { return size_ - pos_; }
 
 private:
     const char* data_;

@@ -1,0 +1,56 @@
+// StateWriter/StateReader (declared in unit.hpp): a flat byte stream, read back in write order.
+#include <cstring>
+#include <string>
+
+#include "avcosim/fmi/unit.hpp"
+
+namespace avcosim::fmi {
+
+void StateWriter::bytes(const void* data, std::size_t n) {
+    const char* first = static_cast<const char*>(data);
+    buffer.insert(buffer.end(), first, first + n);
+}
+
+void StateWriter::doubles(const std::vector<double>& v) {
+    value(static_cast<std::uint64_t>(v.size()));
+    bytes(v.data(), v.size() * sizeof(double));
+}
+
+void StateWriter::text(const std::string& s) {
+    value(static_cast<std::uint64_t>(s.size()));
+    bytes(s.data(), s.size());
+}
+
+void StateReader::bytes(void* data, std::size_t n) {
+    if (n > size_ - pos_)
+        throw UnitError("FMU state is truncated: " + std::to_string(n) + " bytes wanted at offset " +
+                        std::to_string(pos_) + " of " + std::to_string(size_));
+    std::memcpy(data, data_ + pos_, n);
+    pos_ += n;
+}
+
+namespace {
+// A length read from the stream must fit in what is left, so bad bytes never cause a huge allocation.
+std::size_t checkedLength(std::uint64_t n, std::size_t elementSize, std::size_t remaining) {
+    if (n > remaining / elementSize)
+        throw UnitError("FMU state is corrupt: a length of " + std::to_string(n) + " exceeds the " +
+                        std::to_string(remaining) + " bytes left");
+    return static_cast<std::size_t>(n);
+}
+}  // namespace
+
+void StateReader::doubles(std::vector<double>& v) {
+    std::uint64_t n = 0;
+    value(n);
+    v.resize(checkedLength(n, sizeof(double), size_ - pos_));
+    bytes(v.data(), v.size() * sizeof(double));
+}
+
+void StateReader::text(std::string& s) {
+    std::uint64_t n = 0;
+    value(n);
+    s.resize(checkedLength(n, 1, size_ - pos_));
+    bytes(s.data(), s.size());
+}
+
+}  // namespace avcosim::fmi
