@@ -20,6 +20,18 @@ void StateSpace::validate() const {
     if (sampleTime < 0.0) fail("negative sample time");
 }
 
+StateSpace staticGain(const Eigen::MatrixXd& K, std::vector<std::string> inputs, std::vector<std::string> outputs) {
+    StateSpace sys;
+    sys.A.resize(0, 0);
+    sys.B.resize(0, K.cols());
+    sys.C.resize(K.rows(), 0);
+    sys.D = K;
+    sys.inputs = std::move(inputs);
+    sys.outputs = std::move(outputs);
+    sys.validate();
+    return sys;
+}
+
 StateSpace discretizeZoh(const StateSpace& sys, double h) {
     sys.validate();
     if (sys.isDiscrete()) throw std::invalid_argument("discretizeZoh: system is already discrete");
