@@ -1,0 +1,2 @@
+add_executable(adaptive_bench adaptive_bench.cpp)
+target_link_libraries(adaptive_bench PRIVATE avcosim_adaptive benchmark::benchmark benchmark::benchmark_main)
