@@ -11,7 +11,42 @@ add_library(avcosim_master_base STATIC
   stepping/time_grid.cpp
   stepping/algorithm.cpp
   stepping/step_order.cpp
+  stepping/experiment.cpp
   recorder/csv_recorder.cpp
   recorder/csv_table.cpp)
 target_include_directories(avcosim_master_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avcosim_master_base PUBLIC tinyxml2::tinyxml2)
+
+# Study support without FMU calls: the closed-loop design and its monolithic solution, reports,
+# plots, where the packed units are.
+add_library(avcosim_study_support STATIC
+  studies/fmu_locator.cpp
+  studies/gnuplot_plot.cpp
+  studies/study_report.cpp
+  studies/closed_loop_setup.cpp
+  studies/closed_loop_comparison.cpp)
+target_link_libraries(avcosim_study_support PUBLIC avcosim_master_base avcosim_lti avcosim_plant_model
+                      avcosim_signal nlohmann_json::nlohmann_json)
+target_compile_definitions(avcosim_study_support PRIVATE
+  AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}"
+  AVCOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
+
+if(TARGET avcosim_importer)
+  # Systems of loaded FMUs and their step loop.
+  add_library(avcosim_master STATIC
+    system/loaded_component.cpp
+    stepping/coupled_component.cpp
+    stepping/co_simulation.cpp
+    stepping/run_requests.cpp)
+  target_link_libraries(avcosim_master PUBLIC avcosim_master_base avcosim_importer)
+
+  add_library(avcosim_studies STATIC
+    studies/study_registry.cpp
+    studies/closed_loop_study.cpp)
+  target_link_libraries(avcosim_studies PUBLIC avcosim_master avcosim_study_support)
+
+  add_executable(avcosim cli/main.cpp)
+  target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)
+  # `avcosim study` runs the packed units: build them with the executable.
+  add_dependencies(avcosim fmus)
+endif()

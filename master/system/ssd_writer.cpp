@@ -45,7 +45,8 @@ void writeParameters(XMLElement* component, const SsdComponent& c) {
     for (const auto& p : c.parameters) {
         XMLElement* parameter = add(parameters, "ssv:Parameter");
         parameter->SetAttribute("name", p.name.c_str());
-        add(parameter, "ssv:" + ssdTypeName(p.type))->SetAttribute("value", p.value.c_str());
+        if (!p.type) throw SsdError("parameter '" + c.name + "." + p.name + "' has no type to write");
+        add(parameter, "ssv:" + ssdTypeName(*p.type))->SetAttribute("value", p.value.c_str());
     }
 }
 

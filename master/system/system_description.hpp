@@ -25,7 +25,7 @@ struct SsdConnector {
 // A value written as text, as in the file; the importer converts it to the variable's type.
 struct SsdParameter {
     std::string name;
-    SsdType type = SsdType::Real;
+    std::optional<SsdType> type;  // absent: the variable's own type (a command-line --start)
     std::string value;
 };
 

@@ -7,3 +7,7 @@ add_executable(test_master_base
 target_link_libraries(test_master_base PRIVATE avcosim_master_base GTest::gtest_main)
 add_test(NAME master_base COMMAND test_master_base)
 target_compile_definitions(test_master_base PRIVATE AVCOSIM_SYSTEMS_DIR="${PROJECT_SOURCE_DIR}/master/systems")
+
+add_executable(test_master_closed_loop_design closed_loop_design_test.cpp)
+target_link_libraries(test_master_closed_loop_design PRIVATE avcosim_study_support GTest::gtest_main)
+add_test(NAME master_closed_loop_design COMMAND test_master_closed_loop_design)

@@ -1,0 +1,78 @@
+// A system of FMUs ready to run on a fixed communication grid with Jacobi or Gauss-Seidel
+// ordering (see algorithm.hpp), recording chosen variables to CSV.
+//
+// Everything the loop touches is resolved at construction: value references, input and output
+// buffers, the source of each input, the stepping order and the recorded columns. The loop
+// itself copies values, calls the units and writes rows: it allocates nothing and logs nothing.
+// Inputs keep their start values through initialization; the first step uses the outputs the
+// units have after initialization.
+#pragma once
+
+#include "recorder/csv_recorder.hpp"
+#include "stepping/algorithm.hpp"
+#include "stepping/coupled_component.hpp"
+#include "stepping/time_grid.hpp"
+#include "system/system_description.hpp"
+
+#include <string>
+#include <vector>
+
+namespace avcosim::master {
+
+struct RunOptions {
+    Algorithm algorithm = Algorithm::Jacobi;
+    // Variables to record, as column names. Empty: every variable with causality output, in
+    // element order then model-variable order (String outputs are left out and noted).
+    std::vector<std::string> recorded;
+    // true: columns are "<component>.<variable>"; false (one component): plain variable names.
+    bool prefixColumns = true;
+};
+
+class CoSimulation {
+public:
+    // Loads, instantiates and parameterises every component and resolves the connections.
+    // Throws std::runtime_error naming the component, connector or variable at fault.
+    CoSimulation(const SystemDescription& system, RunOptions options);
+
+    const std::vector<std::string>& columnNames() const { return columnNames_; }
+    // Facts about the run worth telling the user: broken ordering cycles, unrecorded outputs.
+    const std::vector<std::string>& notes() const { return notes_; }
+    const importer::ModelDescription& description(std::size_t component) const {
+        return components_.at(component).loaded().description();
+    }
+    // Names of the components in stepping order.
+    std::vector<std::string> steppingOrder() const;
+
+    // Initialises at the grid's start, steps to its stop time, writes one row per
+    // communication point (start included) and terminates the units. On an error the rows so
+    // far are flushed and the error propagates.
+    void run(const TimeGrid& grid, CsvRecorder& recorder);
+
+private:
+    struct RealColumn {
+        std::size_t column;
+        const double* value;
+    };
+    struct IntegerColumn {
+        std::size_t column;
+        const int* value;
+    };
+
+    void connect(const SystemDescription& system);
+    void resolveRecorded(std::vector<std::string> names);
+    void record(double time, CsvRecorder& recorder);
+    std::size_t componentIndex(const std::string& componentName, const std::string& context) const;
+    // Splits "<component>.<variable>" (or a plain name without prefixColumns).
+    std::pair<std::size_t, std::string> splitColumnName(const std::string& column) const;
+    void initialize(const TimeGrid& grid);
+
+    RunOptions options_;
+    std::vector<CoupledComponent> components_;
+    std::vector<std::size_t> order_;
+    std::vector<std::string> columnNames_, notes_;
+    std::vector<RealColumn> realColumns_;
+    std::vector<IntegerColumn> integerColumns_;
+    std::vector<double> row_;
+};
+
+}  // namespace avcosim::master

@@ -1,0 +1,38 @@
+// The two ways to run: a system from an .ssd file (`avcosim run`, and every study) and a single
+// FMU (`avcosim simulate`). Both go through CoSimulation and write a CSV.
+#pragma once
+
+#include "stepping/co_simulation.hpp"
+#include "stepping/experiment.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace avcosim::master {
+
+struct RunRequest {
+    ExperimentSettings experiment;
+    Algorithm algorithm = Algorithm::Jacobi;
+    std::vector<std::string> recorded;  // empty: every output
+    std::filesystem::path output;
+};
+
+struct RunSummary {
+    std::filesystem::path output;
+    std::int64_t rows = 0;  // communication points written, start included
+    std::vector<std::string> columns;
+    std::vector<std::string> steppingOrder;
+    std::vector<std::string> notes;
+};
+
+// Columns "<component>.<variable>"; the .ssd's DefaultExperiment supplies missing start/stop.
+RunSummary runSystemFile(const std::filesystem::path& ssdFile, const RunRequest& request);
+
+// One FMU as a system of one component named after the file; plain variable names as columns;
+// the unit's DefaultExperiment supplies missing start, stop and step; startValues are set
+// before initialization (an unknown name is an error naming the unit and the name).
+RunSummary simulateUnit(const std::filesystem::path& fmuFile, const std::vector<SsdParameter>& startValues,
+                        const RunRequest& request);
+
+}  // namespace avcosim::master

@@ -1,0 +1,110 @@
+#include "studies/closed_loop_setup.hpp"
+
+#include "studies/fmu_locator.hpp"
+#include "system/ssd_writer.hpp"
+
+#include "lti/interconnect.hpp"
+#include "lti/lqg.hpp"
+#include "lti/state_space_json.hpp"
+#include "model/linear_models.hpp"
+#include "model/structure_loader.hpp"
+
+#include <cstdio>
+
+namespace avcosim::master {
+
+namespace {
+
+// LQG weights: x2 is what the study rejects; the control weight sets how hard the actuator
+// works; the noise intensities say the filter trusts the accelerometers (study: measured am2, am3).
+constexpr double kX2Weight = 1e4;
+constexpr double kControlWeight = 1e-2;
+constexpr double kDisturbanceIntensity = 1.0;
+constexpr double kMeasurementNoiseIntensity = 1e-4;
+
+// Wdist = 0.25 / (s + 0.25) on unit white noise, as the robust study colours its disturbance.
+constexpr double kColouringGain = 0.25;
+constexpr double kColouringPole = 0.25;
+
+std::string text(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+Eigen::Index outputIndex(const lti::StateSpace& sys, const std::string& name) {
+    for (std::size_t i = 0; i < sys.outputs.size(); ++i)
+        if (sys.outputs[i] == name) return static_cast<Eigen::Index>(i);
+    throw std::invalid_argument("plant model has no output '" + name + "'");
+}
+
+}  // namespace
+
+ClosedLoopDesign designClosedLoop(const std::filesystem::path& folder) {
+    ClosedLoopDesign design;
+    design.plant = plant::plantModel(plant::loadStructure(AVCOSIM_PLANT_RESOURCES "/robust_study.urdf"));
+    const Eigen::Index x2 = outputIndex(design.plant, "x2");
+    lti::LqgWeights weights;
+    weights.state = kX2Weight * design.plant.C.row(x2).transpose() * design.plant.C.row(x2);
+    weights.control = Eigen::MatrixXd::Constant(1, 1, kControlWeight);
+    weights.disturbance = Eigen::MatrixXd::Constant(1, 1, kDisturbanceIntensity);
+    weights.noise = kMeasurementNoiseIntensity * Eigen::MatrixXd::Identity(2, 2);
+    design.controller = lti::lqgController(design.plant, {"a2", "a3"}, {"u"}, {"d"}, weights);
+
+    lti::StateSpace unitController = design.controller;
+    unitController.inputs = {"y1", "y2"};
+    unitController.outputs = {"u1"};
+    design.controllerFile = std::filesystem::absolute(folder / "controller.json");
+    lti::writeStateSpaceJson(unitController, design.controllerFile);
+    return design;
+}
+
+void writeClosedLoopSystem(const ClosedLoopDesign& design, const ClosedLoopRun& run,
+                           const std::filesystem::path& ssdFile) {
+    using C = ConnectorKind;
+    SystemDescription system;
+    system.name = run.controllerEnabled ? "closed_loop" : "open_loop";
+    const auto real = SsdType::Real;
+    system.components.push_back(
+        {"disturbance",
+         packedFmu("DisturbanceSource").string(),
+         {{"d", C::Output, real}},
+         {{"kind", SsdType::String, "coloured_noise"},
+          {"seed", SsdType::Integer, std::to_string(run.seed)},
+          {"filterGain", real, text(kColouringGain)},
+          {"filterPole", real, text(kColouringPole)}}});
+    system.components.push_back({"plant",
+                                 packedFmu("ThreeCartPlant").string(),
+                                 {{"u", C::Input, real}, {"d", C::Input, real}, {"am2", C::Output, real},
+                                  {"am3", C::Output, real}, {"x2", C::Output, real}},
+                                 {{"structure", SsdType::String, "robust_study"}}});
+    // Disabled: the enable time lies beyond the stop time, so the controller outputs 0 throughout.
+    const double enableTime = run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0;
+    system.components.push_back({"controller",
+                                 packedFmu("LtiController").string(),
+                                 {{"y1", C::Input, real}, {"y2", C::Input, real}, {"u1", C::Output, real}},
+                                 {{"controllerFile", SsdType::String, design.controllerFile.string()},
+                                  {"enableTime", real, text(enableTime)}}});
+    system.connections = {{"disturbance", "d", "plant", "d"},
+                          {"plant", "am2", "controller", "y1"},
+                          {"plant", "am3", "controller", "y2"},
+                          {"controller", "u1", "plant", "u"}};
+    system.defaultExperiment = {0.0, run.stopTime};
+    writeSystemDescription(system, ssdFile);
+}
+
+std::vector<double> monolithicX2(const ClosedLoopDesign& design, bool closedLoop, std::span<const double> d,
+                                 double h) {
+    const lti::StateSpace loop = closedLoop ? lti::connect({design.plant, design.controller}, {"d"}, {"x2"})
+                                            : lti::selectSignals(design.plant, {"x2"}, {"d"});
+    const lti::StateSpace discrete = lti::discretizeZoh(loop, h);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(discrete.states());
+    std::vector<double> x2(d.size());
+    for (std::size_t n = 0; n < d.size(); ++n) {
+        x2[n] = (discrete.C * x)(0) + discrete.D(0, 0) * d[n];
+        x = discrete.A * x + discrete.B.col(0) * d[n];
+    }
+    return x2;
+}
+
+}  // namespace avcosim::master

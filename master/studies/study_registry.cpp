@@ -1,0 +1,31 @@
+#include "studies/study_registry.hpp"
+
+#include "studies/closed_loop_study.hpp"
+
+#include <stdexcept>
+
+namespace avcosim::master {
+
+const std::vector<StudyEntry>& studies() {
+    static const std::vector<StudyEntry> all{
+        {"closed_loop", "robust-study plant with an LQG controller: Jacobi and Gauss-Seidel vs the monolithic solution",
+         runClosedLoopStudy},
+    };
+    return all;
+}
+
+std::filesystem::path runStudy(const std::string& name, const std::filesystem::path& outputRoot) {
+    for (const auto& entry : studies()) {
+        if (entry.name != name) continue;
+        const auto folder = outputRoot / name;
+        std::filesystem::remove_all(folder);
+        std::filesystem::create_directories(folder);
+        entry.run(std::filesystem::absolute(folder));
+        return folder;
+    }
+    std::string known;
+    for (const auto& entry : studies()) known += (known.empty() ? "" : ", ") + entry.name;
+    throw std::invalid_argument("unknown study '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace avcosim::master
