@@ -6,6 +6,9 @@ add_library(avcosim_robust STATIC
   peak_gain.cpp
   central_controller.cpp
   hinf_synthesis.cpp
+  block_structure.cpp
+  mu_upper_bound.cpp
+  mu_lower_bound.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)

@@ -39,6 +39,16 @@ bool achievableByRiccati(double a, double gamma) {
 // With X = gamma the Riccati equation gives gamma^2 - 2 a gamma - 2 = 0, hence this closed form.
 double optimalGamma(double a) { return a + std::sqrt(a * a + 2.0); }
 
+// Runs the synthesis and expects std::invalid_argument whose message mentions `what`.
+void expectRejectionMentioning(const lti::StateSpace& P, const std::string& what) {
+    try {
+        hinfSynthesis(P, 1, 1);
+        FAIL() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+}
+
 class ScalarStandardProblem : public ::testing::TestWithParam<double> {};
 
 TEST_P(ScalarStandardProblem, FindsTheOptimalGammaAndAVerifiedController) {
@@ -75,12 +85,7 @@ TEST(HinfSynthesis, ClosedFormOptimumAgreesWithTheRiccatiConditions) {
 TEST(HinfSynthesis, RankDeficientD12IsAClearErrorOrARegularisation) {
     auto P = scalarStandardProblem(1.0);
     P.D(1, 2) = 0.0;  // the control no longer appears in any error
-    try {
-        hinfSynthesis(P, 1, 1);
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("D12"), std::string::npos) << e.what();
-    }
+    expectRejectionMentioning(P, "D12");
     HinfOptions options;
     options.regularization = 1e-2;
     const HinfResult r = hinfSynthesis(P, 1, 1, options);
@@ -93,12 +98,7 @@ TEST(HinfSynthesis, RankDeficientD12IsAClearErrorOrARegularisation) {
 TEST(HinfSynthesis, RankDeficientD21IsAClearError) {
     auto P = scalarStandardProblem(1.0);
     P.D(2, 1) = 0.0;  // noise-free measurement
-    try {
-        hinfSynthesis(P, 1, 1);
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("D21"), std::string::npos) << e.what();
-    }
+    expectRejectionMentioning(P, "D21");
     HinfOptions options;
     options.regularization = 1e-3;
     const HinfResult r = hinfSynthesis(P, 1, 1, options);
@@ -110,12 +110,7 @@ TEST(HinfSynthesis, ModeOnTheAxisHiddenFromTheErrorsIsNamed) {
     // An integrator that no error sees: [A - jwI, B2; C1, D12] loses column rank at w = 0.
     auto P = scalarStandardProblem(0.0);
     P.C(0, 0) = 0.0;
-    try {
-        hinfSynthesis(P, 1, 1);
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("imaginary axis"), std::string::npos) << e.what();
-    }
+    expectRejectionMentioning(P, "imaginary axis");
 }
 
 TEST(HinfSynthesis, BadPartitionIsRejected) {
