@@ -1,0 +1,77 @@
+// One instance of a loaded FMU. Every call checks the returned status: fmi2Warning is logged,
+// anything worse throws FmiCallError naming the instance, the function, the simulation time and
+// the unit's last log messages. setReal/getReal/doStep allocate nothing.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fmu.hpp"
+#include "import_error.hpp"
+
+namespace avcosim::importer {
+
+class Instance {
+public:
+    // Throws FmiCallError if fmi2Instantiate returns null.
+    Instance(std::shared_ptr<Fmu> fmu, std::string instanceName, bool debugLogging = false);
+    ~Instance();
+    Instance(const Instance&) = delete;
+    Instance& operator=(const Instance&) = delete;
+    Instance(Instance&& other) noexcept;
+    Instance& operator=(Instance&& other) noexcept;
+
+    void setDebugLogging(bool loggingOn, const std::vector<std::string>& categories = {});
+    void setupExperiment(double start, std::optional<double> stop = std::nullopt,
+                         std::optional<double> tolerance = std::nullopt);
+    void enterInitializationMode();
+    void exitInitializationMode();
+
+    void setReal(std::span<const unsigned> vrs, std::span<const double> values);
+    void getReal(std::span<const unsigned> vrs, std::span<double> values);
+    void setInteger(std::span<const unsigned> vrs, std::span<const int> values);
+    void getInteger(std::span<const unsigned> vrs, std::span<int> values);
+    void setBoolean(std::span<const unsigned> vrs, std::span<const bool> values);
+    void getBoolean(std::span<const unsigned> vrs, std::span<bool> values);
+    void setString(std::span<const unsigned> vrs, std::span<const std::string> values);
+    void getString(std::span<const unsigned> vrs, std::span<std::string> values);
+
+    // Sets a variable from text, parsed by its declared type ("true"/"false"/"1"/"0" for Boolean).
+    // Throws ImportError for an unknown name or a value that does not parse.
+    void setStart(const std::string& name, const std::string& valueText);
+
+    void doStep(double t, double h);
+    void terminate();
+    void reset();
+
+    fmi2FMUstate getState();
+    void setState(fmi2FMUstate state);
+    void freeState(fmi2FMUstate& state);
+    std::vector<char> serializeState(fmi2FMUstate state);
+    fmi2FMUstate deserializeState(std::span<const char> bytes);
+
+    double time() const { return time_; }
+    const std::string& name() const;
+    const std::shared_ptr<Fmu>& fmu() const { return fmu_; }
+    fmi2Component component() const { return component_; }  // for raw fmi2* calls
+    // Log lines from the FMU's logger, oldest first, at most the last maxMessages.
+    const std::vector<std::string>& messages() const;
+    static constexpr std::size_t maxMessages = 256;
+
+    struct LogSink;
+
+private:
+    void check(fmi2Status status, const char* function);
+    std::vector<int>& booleanBuffer(std::size_t n);
+
+    std::shared_ptr<Fmu> fmu_;
+    std::unique_ptr<LogSink> sink_;  // on the heap: the FMU keeps a pointer to it
+    fmi2Component component_ = nullptr;
+    double time_ = 0.0;
+    std::vector<int> booleans_;
+};
+
+}  // namespace avcosim::importer
