@@ -13,11 +13,6 @@ double spectralAbscissa(const Eigen::MatrixXd& A) {
     return eig.eigenvalues().real().maxCoeff();
 }
 
-bool isStable(const lti::StateSpace& sys, double margin) {
-    requireContinuous(sys, "isStable");
-    return spectralAbscissa(sys.A) < -margin;
-}
-
 void requireContinuous(const lti::StateSpace& sys, const std::string& what) {
     sys.validate();
     if (sys.isDiscrete()) throw std::invalid_argument(what + ": only continuous-time systems are handled");

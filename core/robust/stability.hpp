@@ -1,4 +1,5 @@
-// Stability of a continuous-time state-space system, judged from the eigenvalues of A.
+// Spectral abscissa (the stability measure used by the robust tools) and the continuous-time
+// requirement they share; lti::isStable is the yes/no test.
 #pragma once
 
 #include "lti/state_space.hpp"
@@ -7,10 +8,6 @@ namespace avcosim::robust {
 
 // Largest real part of the eigenvalues of A (-infinity for a system without states).
 double spectralAbscissa(const Eigen::MatrixXd& A);
-
-// True when every eigenvalue has real part below -margin (margin >= 0 guards against poles
-// that are on the imaginary axis up to rounding).
-bool isStable(const lti::StateSpace& sys, double margin = 0.0);
 
 // Throws std::invalid_argument naming `what` when sys is discrete-time, which the robust
 // tools do not handle.

@@ -1,6 +1,6 @@
 #include "robust/hinf_synthesis.hpp"
 #include "robust/peak_gain.hpp"
-#include "robust/stability.hpp"
+#include "lti/stability.hpp"
 #include "test_systems.hpp"
 
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ TEST_P(ScalarStandardProblem, FindsTheOptimalGammaAndAVerifiedController) {
     EXPECT_GE(r.closedLoopNormAb13dd, optimal * (1 - 1e-6));
     EXPECT_LE(r.closedLoopNormAb13dd, r.gamma * (1 + 1e-6));
     EXPECT_NEAR(r.closedLoopNormSweep / r.closedLoopNormAb13dd, 1.0, 1e-6);
-    EXPECT_TRUE(isStable(r.closedLoop));
+    EXPECT_TRUE(lti::isStable(r.closedLoop));
     EXPECT_EQ(r.controller.inputs, std::vector<std::string>{"y"});
     EXPECT_EQ(r.controller.outputs, std::vector<std::string>{"u"});
     EXPECT_EQ(r.closedLoop.inputs, (std::vector<std::string>{"w1", "w2"}));
@@ -91,7 +91,7 @@ TEST(HinfSynthesis, RankDeficientD12IsAClearErrorOrARegularisation) {
     const HinfResult r = hinfSynthesis(P, 1, 1, options);
     EXPECT_NE(r.regularization.find("D12"), std::string::npos);
     EXPECT_EQ(r.closedLoop.outputs.back(), "regularization_error1");
-    EXPECT_TRUE(isStable(r.closedLoop));
+    EXPECT_TRUE(lti::isStable(r.closedLoop));
     EXPECT_LE(r.closedLoopNormAb13dd, r.gamma * (1 + 1e-6));
 }
 
