@@ -1,1 +1,42 @@
 #include <gtest/gtest.h>
+
+#include "avcosim/fmi/call_state.hpp"
+
+namespace avcosim::fmi {
+namespace {
+
+using enum Phase;
+
+TEST(CallState, MasksFollowTheCoSimulationTable) {
+    EXPECT_TRUE(allowed::setupExperiment.contains(instantiated));
+    EXPECT_FALSE(allowed::setupExperiment.contains(initializationMode));
+    EXPECT_TRUE(allowed::exitInitializationMode.contains(initializationMode));
+    EXPECT_FALSE(allowed::exitInitializationMode.contains(stepComplete));
+    EXPECT_TRUE(allowed::doStep.contains(stepComplete));
+    EXPECT_FALSE(allowed::doStep.contains(stepFailed));
+    EXPECT_FALSE(allowed::getValues.contains(instantiated));  // no get before initialization mode
+    EXPECT_TRUE(allowed::getValues.contains(error));          // values may be read for diagnosis
+    EXPECT_FALSE(allowed::setValues.contains(terminated));
+    EXPECT_TRUE(allowed::terminate.contains(stepFailed));
+    EXPECT_FALSE(allowed::terminate.contains(instantiated));
+    EXPECT_TRUE(allowed::reset.contains(error));
+    EXPECT_FALSE(allowed::reset.contains(fatal));
+    EXPECT_TRUE(allowed::freeInstance.contains(fatal));
+    EXPECT_FALSE(allowed::cancelStep.contains(stepComplete));
+    EXPECT_FALSE(allowed::getStatus.contains(initializationMode));
+}
+
+TEST(CallState, AfterFatalOnlyFreeingIsAllowed) {
+    for (const PhaseMask mask : {allowed::setDebugLogging, allowed::setupExperiment, allowed::terminate, allowed::reset,
+                                 allowed::getValues, allowed::setValues, allowed::fmuState, allowed::doStep,
+                                 allowed::getStatus})
+        EXPECT_FALSE(mask.contains(fatal));
+}
+
+TEST(CallState, PhasesHaveNames) {
+    EXPECT_EQ(phaseName(stepComplete), "stepComplete");
+    EXPECT_EQ(phaseName(initializationMode), "initializationMode");
+}
+
+}  // namespace
+}  // namespace avcosim::fmi

@@ -1,1 +1,84 @@
+// The description generated from ConformanceProbe's registration (linked into this test).
 #include <gtest/gtest.h>
+
+#include <tinyxml2.h>
+
+#include "avcosim/fmi/model_description.hpp"
+
+namespace avcosim::fmi {
+namespace {
+
+std::string probeXml() {
+    const auto unit = avcosimMakeUnit();
+    Registry registry;
+    unit->declare(registry);
+    return modelDescriptionXml(avcosimUnitInfo(), registry);
+}
+
+const tinyxml2::XMLElement* variableNamed(const tinyxml2::XMLElement* root, const std::string& name) {
+    for (auto* v = root->FirstChildElement("ModelVariables")->FirstChildElement("ScalarVariable"); v;
+         v = v->NextSiblingElement("ScalarVariable"))
+        if (name == v->Attribute("name")) return v;
+    return nullptr;
+}
+
+TEST(ModelDescription, VariablesCarryTheRegistration) {
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.Parse(probeXml().c_str()), tinyxml2::XML_SUCCESS);
+    const auto* root = doc.RootElement();
+    EXPECT_STREQ(root->Attribute("guid"), "{5b0d6c1e-8f3a-4d27-9a61-c0ffee000001}");
+    EXPECT_STREQ(root->Attribute("generationTool"), "avcosim");
+    EXPECT_STREQ(root->FirstChildElement("CoSimulation")->Attribute("modelIdentifier"), "ConformanceProbe");
+    const auto* gain = variableNamed(root, "gain");
+    ASSERT_NE(gain, nullptr);
+    EXPECT_STREQ(gain->Attribute("valueReference"), "6");
+    EXPECT_STREQ(gain->FirstChildElement("Real")->Attribute("start"), "2");
+    const auto* y = variableNamed(root, "y");
+    EXPECT_EQ(y->FirstChildElement("Real")->Attribute("start"), nullptr);  // calculated: no start
+    EXPECT_STREQ(y->FirstChildElement("Real")->Attribute("unit"), "m");
+    EXPECT_STREQ(variableNamed(root, "enabled")->FirstChildElement("Boolean")->Attribute("start"), "true");
+    EXPECT_STREQ(variableNamed(root, "greetingFile")->FirstChildElement("String")->Attribute("start"), "greeting.txt");
+    EXPECT_STREQ(variableNamed(root, "u")->FirstChildElement("Real")->Attribute("start"), "0");
+}
+
+TEST(ModelDescription, ModelStructureUsesOneBasedIndicesAndDependencies) {
+    tinyxml2::XMLDocument doc;
+    ASSERT_EQ(doc.Parse(probeXml().c_str()), tinyxml2::XML_SUCCESS);
+    const auto* structure = doc.RootElement()->FirstChildElement("ModelStructure");
+    std::vector<std::pair<std::string, std::string>> outputs;
+    for (auto* u = structure->FirstChildElement("Outputs")->FirstChildElement("Unknown"); u; u = u->NextSiblingElement())
+        outputs.emplace_back(u->Attribute("index"), u->Attribute("dependencies"));
+    const std::vector<std::pair<std::string, std::string>> expected = {{"2", "1"}, {"3", ""}, {"4", ""}, {"5", ""}, {"6", ""}};
+    EXPECT_EQ(outputs, expected);
+    std::vector<std::string> initial;
+    for (auto* u = structure->FirstChildElement("InitialUnknowns")->FirstChildElement("Unknown"); u; u = u->NextSiblingElement())
+        initial.emplace_back(u->Attribute("index"));
+    EXPECT_EQ(initial, (std::vector<std::string>{"2", "3", "4", "5", "6", "13"}));  // outputs + gainSquared
+}
+
+TEST(ModelDescription, ComparisonIgnoresFormattingAndFindsRealDifferences) {
+    const std::string generated = probeXml();
+    EXPECT_TRUE(compareModelDescriptions(generated, generated).empty());
+    std::string reformatted = generated;
+    reformatted.replace(reformatted.find("start=\"2\""), 9, "start=\"2.0\"");
+    EXPECT_TRUE(compareModelDescriptions(reformatted, generated).empty());
+    std::string changed = generated;
+    changed.replace(changed.find("valueReference=\"6\""), 18, "valueReference=\"60\"");
+    changed.replace(changed.find("canSerializeFMUstate=\"true\""), 27, "canSerializeFMUstate=\"false\"");
+    const auto differences = compareModelDescriptions(changed, generated);
+    ASSERT_EQ(differences.size(), 2u);
+    EXPECT_NE(differences[0].find("canSerializeFMUstate"), std::string::npos) << differences[0];
+    EXPECT_NE(differences[1].find("ScalarVariable[gain]@valueReference"), std::string::npos) << differences[1];
+    EXPECT_EQ(compareModelDescriptions("<broken", generated).size(), 1u);
+}
+
+TEST(ModelDescription, IllegalRegistrationFailsGeneration) {
+    UnitInfo info = avcosimUnitInfo();
+    double member = 0;
+    Registry registry;
+    registry.real(member, {.name = "p", .causality = Causality::parameter, .variability = Variability::continuous});
+    EXPECT_THROW(modelDescriptionXml(info, registry), UnitError);
+}
+
+}  // namespace
+}  // namespace avcosim::fmi
