@@ -1,0 +1,136 @@
+// LtiController: a linear controller read from a state-space JSON resource (core/lti format),
+// run exactly over each communication step with its measurements held (zero-order hold).
+//
+// Inputs y1..y4 feed the controller's inputs in order (a system with m < 4 inputs uses y1..ym);
+// its outputs drive u1, u2 in order (unused outputs stay 0). Before enableTime the outputs are 0
+// and the controller state is held at 0: the controller starts from rest at the first
+// communication point at or after enableTime, where u = D y.
+#include "avcosim/fmi/unit.hpp"
+#include "lti/held_input_stepper.hpp"
+#include "lti/state_space_json.hpp"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+namespace avcosim::units {
+namespace {
+
+constexpr std::size_t kMaxInputs = 4;
+constexpr std::size_t kMaxOutputs = 2;
+
+class LtiController final : public fmi::Unit {
+public:
+    void declare(fmi::Registry& r) override {
+        const std::vector<std::string> allInputs{"y1", "y2", "y3", "y4"};
+        for (std::size_t i = 0; i < kMaxInputs; ++i)
+            r.real(y_[i], {.name = allInputs[i], .causality = fmi::Causality::input,
+                           .description = "measurement " + std::to_string(i + 1) + " (controller input)"});
+        for (std::size_t i = 0; i < kMaxOutputs; ++i)
+            r.real(u_[i], {.name = "u" + std::to_string(i + 1), .causality = fmi::Causality::output,
+                           .description = "control " + std::to_string(i + 1) + ": C x + D y, 0 before enableTime",
+                           .dependsOn = allInputs});
+        r.string(controllerFile_, {.name = "controllerFile", .causality = fmi::Causality::parameter,
+                                   .variability = fmi::Variability::fixed,
+                                   .description = "state-space JSON: relative to the resources folder, or absolute"});
+        r.real(enableTime_, {.name = "enableTime", .causality = fmi::Causality::parameter,
+                             .variability = fmi::Variability::fixed, .unit = "s",
+                             .description = "before it the outputs are 0 and the controller state rests at 0"});
+        r.integer(nStates_, {.name = "nStates", .causality = fmi::Causality::calculatedParameter,
+                             .variability = fmi::Variability::fixed, .description = "order of the controller"});
+    }
+
+    void initialize(const fmi::Context& context, double startTime) override {
+        if (controllerFile_.empty()) throw fmi::UnitError("LtiController: parameter controllerFile is empty");
+        std::filesystem::path file(controllerFile_);
+        if (file.is_relative()) file = std::filesystem::path(context.resourceDirectory()) / file;
+        lti::StateSpace system;
+        try {
+            system = lti::readStateSpaceJson(file);
+        } catch (const std::exception& e) {
+            throw fmi::UnitError("LtiController: controllerFile '" + controllerFile_ + "': " + e.what());
+        }
+        if (system.inputCount() > static_cast<Eigen::Index>(kMaxInputs) ||
+            system.outputCount() > static_cast<Eigen::Index>(kMaxOutputs))
+            throw fmi::UnitError("LtiController: controllerFile '" + controllerFile_ + "' has " +
+                                 std::to_string(system.inputCount()) + " inputs and " +
+                                 std::to_string(system.outputCount()) + " outputs; at most " +
+                                 std::to_string(kMaxInputs) + " and " + std::to_string(kMaxOutputs) + " are supported");
+        context.log("logController", "loaded " + file.string() + ": " + std::to_string(system.states()) + " states, " +
+                                         (system.isDiscrete() ? "discrete, sample time " + std::to_string(system.sampleTime) + " s"
+                                                              : std::string("continuous")));
+        nStates_ = static_cast<int>(system.states());
+        stepper_.emplace(std::move(system));
+        time_ = startTime;
+        u_.fill(0.0);
+        computeOutputs();
+    }
+
+    void computeOutputs() override {
+        if (!enabled(time_)) {
+            u_.fill(0.0);
+            return;
+        }
+        stepper_->output(inputs(), Eigen::Map<Eigen::VectorXd>(u_.data(), stepper_->system().outputCount()));
+    }
+
+    void doStep(double t, double h) override {
+        try {
+            stepper_->prepare(h);  // recomputes the exact map only when h changes
+        } catch (const std::invalid_argument& e) {
+            throw fmi::UnitError(std::string("LtiController: ") + e.what());
+        }
+        if (enabled(t)) stepper_->advance(inputs());
+        time_ = t + h;
+        computeOutputs();
+    }
+
+    void saveState(fmi::StateWriter& out) const override {
+        const Eigen::VectorXd& x = stepper_->state();
+        out.doubles(std::vector<double>(x.data(), x.data() + x.size()));
+        out.value(time_);
+    }
+
+    void loadState(fmi::StateReader& in) override {
+        std::vector<double> x;
+        in.doubles(x);
+        in.value(time_);
+        if (static_cast<Eigen::Index>(x.size()) != stepper_->system().states())
+            throw fmi::UnitError("LtiController: saved state has " + std::to_string(x.size()) +
+                                 " controller states, the controller has " + std::to_string(nStates_));
+        stepper_->setState(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
+    }
+
+private:
+    Eigen::Map<const Eigen::VectorXd> inputs() const {
+        return {y_.data(), stepper_->system().inputCount()};
+    }
+    // Communication points computed by the master may miss enableTime by rounding.
+    bool enabled(double t) const { return t >= enableTime_ - 1e-9 * std::max(1.0, std::abs(enableTime_)); }
+
+    std::array<double, kMaxInputs> y_{};
+    std::array<double, kMaxOutputs> u_{};
+    std::string controllerFile_ = "example_gain.json";
+    double enableTime_ = 0.0;
+    int nStates_ = 0;
+    std::optional<lti::HeldInputStepper> stepper_;
+    double time_ = 0.0;
+};
+
+}  // namespace
+}  // namespace avcosim::units
+
+avcosim::fmi::UnitInfo avcosimUnitInfo() {
+    avcosim::fmi::UnitInfo info;
+    info.modelName = "LtiController";
+    info.modelIdentifier = "LtiController";
+    info.guid = "{8c3e2f6a-41d7-4b9e-a2c5-7d10e3b94f21}";
+    info.description = "Linear state-space controller from a JSON resource, exact over each communication step";
+    info.logCategories = {"logController"};
+    info.units = {{.name = "s", .s = 1}};
+    info.defaultExperiment = {.startTime = 0.0, .stopTime = 1.0, .stepSize = 1e-3};
+    return info;
+}
+
+std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() { return std::make_unique<avcosim::units::LtiController>(); }
