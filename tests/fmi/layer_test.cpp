@@ -52,6 +52,13 @@ protected:
         return v;
     }
     fmi2Status setReal(fmi2ValueReference vr, double v) { return fmi2SetReal(c_, &vr, 1, &v); }
+    // Initialization reads this resource file; a missing one makes the unit throw UnitError.
+    void initializeReading(fmi2String file) {
+        const fmi2ValueReference vr = greetingFile;
+        ASSERT_EQ(fmi2SetString(c_, &vr, 1, &file), fmi2OK);
+        ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
+        EXPECT_EQ(fmi2ExitInitializationMode(c_), fmi2Error);
+    }
 
     Log log_;
     fmi2CallbackFunctions callbacks_{};
@@ -102,11 +109,7 @@ TEST_F(Layer, DiscardedStepLeavesTimeAndReportsStatus) {
 
 TEST_F(Layer, UnitFailurePutsTheInstanceInErrorUntilReset) {
     ASSERT_NE(make(), nullptr);
-    const fmi2ValueReference file = greetingFile;
-    const fmi2String missing = "missing.txt";
-    ASSERT_EQ(fmi2SetString(c_, &file, 1, &missing), fmi2OK);
-    ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
-    EXPECT_EQ(fmi2ExitInitializationMode(c_), fmi2Error);
+    initializeReading("missing.txt");
     EXPECT_TRUE(log_.has("missing.txt"));
     EXPECT_EQ(fmi2DoStep(c_, 0.0, 0.1, fmi2True), fmi2Error);
     EXPECT_TRUE(log_.has("may not be called in state error"));
@@ -137,11 +140,7 @@ TEST_F(Layer, LogCategoriesFilterUnitMessagesButNeverErrors) {
 
 TEST_F(Layer, PercentInMessagesReachesTheLoggerVerbatim) {
     ASSERT_NE(make(), nullptr);
-    const fmi2ValueReference file = greetingFile;
-    const fmi2String odd = "100%s.txt";
-    ASSERT_EQ(fmi2SetString(c_, &file, 1, &odd), fmi2OK);
-    ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
-    EXPECT_EQ(fmi2ExitInitializationMode(c_), fmi2Error);
+    initializeReading("100%s.txt");
     EXPECT_TRUE(log_.has("100%s.txt"));
 }
 
