@@ -1,0 +1,19 @@
+# The ThreeCartPlant unit. Its classes form a static library so that tests can drive the unit
+# and its steppers directly as well as through the packed FMU.
+add_library(avcosim_three_cart_plant STATIC
+  zoh_stepper.cpp
+  cvode_stepper.cpp
+  input_delay.cpp
+  structure_overrides.cpp
+  three_cart_plant.cpp)
+target_include_directories(avcosim_three_cart_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(avcosim_three_cart_plant
+  PUBLIC avcosim_plant_model avcosim_signal avcosim_fmi_layer ${AVCOSIM_CVODE_LIBS})
+# Variable specs use designated initializers; GCC 12 warns about each member left to its default.
+target_compile_options(avcosim_three_cart_plant PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+
+add_fmu(ThreeCartPlant
+  SOURCES unit_entry.cpp
+  MODEL_DESCRIPTION ${PROJECT_SOURCE_DIR}/modelDescription/ThreeCartPlant.xml
+  LIBRARIES avcosim_three_cart_plant
+  RESOURCES ${AVCOSIM_PLANT_RESOURCES})
