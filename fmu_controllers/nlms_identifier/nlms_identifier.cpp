@@ -1,0 +1,128 @@
+// NlmsIdentifier: identifies the FIR response of a path by playing white-noise excitation into it
+// and adapting an NLMS filter to the response measured back (Annex B of the study).
+//
+// Timing: at step n the excitation output since t(n) is u(n) and the response input r(n) was
+// measured with u(n-1), u(n-2), ... held before it, so the estimate h[k] weighs u(n-k) and h[0]
+// comes out near zero, as the exact sampled response of a strictly proper path.
+#include "adaptive/fir_file.hpp"
+#include "adaptive/misalignment.hpp"
+#include "adaptive/nlms.hpp"
+#include "adaptive/unit_support.hpp"
+#include "avcosim/fmi/unit.hpp"
+
+#include <optional>
+#include <random>
+
+namespace avcosim::controllers {
+
+using namespace avcosim::fmi;
+
+class NlmsIdentifier final : public Unit {
+public:
+    void declare(Registry& r) override {
+        r.real(response_, {.name = "response", .causality = Causality::input,
+                           .description = "measured response of the path to the excitation"});
+        r.real(excitation_, {.name = "excitation", .causality = Causality::output,
+                             .description = "white-noise excitation played into the path"});
+        r.real(error_, {.name = "error", .causality = Causality::output,
+                        .description = "a priori estimation error: response minus the estimate's prediction"});
+        r.real(misalignment_, {.name = "misalignment", .causality = Causality::output,
+                               .description = "misalignment of the estimate against trueResponseFile, dB "
+                                              "(0 when no true response is given)"});
+        r.integer(length_, {.name = "length", .causality = Causality::parameter, .variability = Variability::fixed,
+                            .description = "number of FIR taps estimated"});
+        r.real(stepSize_, {.name = "stepSize", .causality = Causality::parameter, .variability = Variability::fixed,
+                           .description = "NLMS step size mu, 0 < mu < 2"});
+        r.real(regularisation_, {.name = "regularisation", .causality = Causality::parameter,
+                                 .variability = Variability::fixed,
+                                 .description = "eps of the step mu / (eps + ||x||^2)"});
+        r.real(excitationStd_, {.name = "excitationStd", .causality = Causality::parameter,
+                                .variability = Variability::fixed, .description = "standard deviation of the excitation"});
+        r.integer(seed_, {.name = "seed", .causality = Causality::parameter, .variability = Variability::fixed,
+                          .description = "seed of the excitation"});
+        r.string(estimateFile_, {.name = "estimateFile", .causality = Causality::parameter,
+                                 .variability = Variability::fixed,
+                                 .description = "FIR file the estimate is written to at writeTime (.json or text; "
+                                                "relative to the working directory; empty: not written)"});
+        r.real(writeTime_, {.name = "writeTime", .causality = Causality::parameter, .variability = Variability::fixed,
+                            .unit = "s", .description = "time at which the estimate is written (end of the run)"});
+        r.string(trueResponseFile_, {.name = "trueResponseFile", .causality = Causality::parameter,
+                                     .variability = Variability::fixed,
+                                     .description = "FIR file of the true response, for the misalignment output "
+                                                    "(relative to resources/; empty: none)"});
+    }
+
+    void initialize(const Context& context, double) override {
+        if (length_ < 1) throw UnitError("NlmsIdentifier: length must be at least 1, not " + std::to_string(length_));
+        if (!(excitationStd_ > 0.0)) throw UnitError("NlmsIdentifier: excitationStd must be positive");
+        nlms_.emplace(adaptive::NlmsOptions{.length = std::size_t(length_), .stepSize = stepSize_,
+                                            .regularisation = regularisation_});
+        truth_.clear();
+        if (!trueResponseFile_.empty())
+            truth_ = adaptive::loadPathEstimate(trueResponseFile_, context.resourceDirectory(), "trueResponseFile",
+                                                adaptive::studySampleRate);
+        rng_.seed(unsigned(seed_));
+        noise_ = std::normal_distribution<double>(0.0, excitationStd_);
+        written_ = false;
+        error_ = misalignment_ = 0.0;
+        excitation_ = noise_(rng_);
+    }
+
+    void doStep(double t, double h) override {
+        if (auto why = adaptive::samplePeriodMismatch(h, adaptive::studySampleRate, "NlmsIdentifier"))
+            throw UnitError(*why);
+        error_ = nlms_->adapt(excitation_, response_);
+        if (nlms_->status() != adaptive::FilterStatus::running) {
+            excitation_ = error_ = 0.0;
+            throw UnitError(nlms_->message());
+        }
+        if (!truth_.empty()) misalignment_ = adaptive::misalignmentDb(nlms_->weights(), truth_);
+        excitation_ = noise_(rng_);
+        // Half a period of slack: t + h lands on writeTime only to rounding.
+        if (!written_ && !estimateFile_.empty() && t + h >= writeTime_ - 0.5 * h) {
+            adaptive::writeFirFile(estimateFile_, {{nlms_->weights().begin(), nlms_->weights().end()},
+                                                   adaptive::studySampleRate});
+            written_ = true;
+        }
+    }
+
+    // canGetAndSetFMUstate is false: the layer never asks.
+    void saveState(StateWriter&) const override { throw UnitError("NlmsIdentifier: FMU state not supported"); }
+    void loadState(StateReader&) override { throw UnitError("NlmsIdentifier: FMU state not supported"); }
+
+private:
+    double response_ = 0.0, excitation_ = 0.0, error_ = 0.0, misalignment_ = 0.0;
+    int length_ = 800;  // Annex B
+    double stepSize_ = 0.6, regularisation_ = 1e-6, excitationStd_ = 1.0;
+    int seed_ = 1;
+    std::string estimateFile_;
+    double writeTime_ = 30000 / adaptive::studySampleRate;  // the 30 000 samples of Annex B
+    std::string trueResponseFile_;
+
+    std::optional<adaptive::Nlms> nlms_;
+    std::vector<double> truth_;
+    std::mt19937 rng_;
+    std::normal_distribution<double> noise_;
+    bool written_ = false;
+};
+
+}  // namespace avcosim::controllers
+
+avcosim::fmi::UnitInfo avcosimUnitInfo() {
+    avcosim::fmi::UnitInfo info;
+    info.modelName = "NlmsIdentifier";
+    info.modelIdentifier = "NlmsIdentifier";
+    info.guid = "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20401}";
+    info.description = "NLMS identification of an FIR path under white-noise excitation, at 1600 Hz";
+    info.canHandleVariableCommunicationStepSize = false;
+    info.canGetAndSetFMUstate = false;
+    info.canSerializeFMUstate = false;
+    info.units = {{.name = "s", .s = 1}};
+    info.defaultExperiment = {.startTime = 0.0, .stopTime = 30000 / avcosim::adaptive::studySampleRate,
+                              .stepSize = 1.0 / avcosim::adaptive::studySampleRate};
+    return info;
+}
+
+std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() {
+    return std::make_unique<avcosim::controllers::NlmsIdentifier>();
+}

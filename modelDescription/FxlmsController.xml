@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FxlmsController" guid="{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20402}" description="Feedforward filtered-reference LMS controller with leakage, at 1600 Hz" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+    <CoSimulation modelIdentifier="FxlmsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+    <UnitDefinitions>
+        <Unit name="s">
+            <BaseUnit s="1"/>
+        </Unit>
+    </UnitDefinitions>
+    <LogCategories>
+        <Category name="logEvents"/>
+        <Category name="logStatusWarning"/>
+        <Category name="logStatusDiscard"/>
+        <Category name="logStatusError"/>
+        <Category name="logStatusFatal"/>
+        <Category name="logAll"/>
+    </LogCategories>
+    <DefaultExperiment startTime="0" stopTime="60" stepSize="0.000625"/>
+    <ModelVariables>
+        <ScalarVariable name="x" valueReference="0" description="reference signal" causality="input" variability="continuous">
+            <Real start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="e" valueReference="1" description="residual at the error sensor" causality="input" variability="continuous">
+            <Real start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="u" valueReference="2" description="control command (computed at each step from x and e)" causality="output" variability="continuous">
+            <Real/>
+        </ScalarVariable>
+        <ScalarVariable name="length" valueReference="3" description="number of control filter taps" causality="parameter" variability="fixed">
+            <Integer start="500"/>
+        </ScalarVariable>
+        <ScalarVariable name="stepSize" valueReference="4" description="step size mu (divided by eps + ||x&apos;||^2 when normalised)" causality="parameter" variability="fixed">
+            <Real start="2.5e-07"/>
+        </ScalarVariable>
+        <ScalarVariable name="leakage" valueReference="5" description="leakage factor in (0, 1]; 1: no leakage" causality="parameter" variability="fixed">
+            <Real start="1"/>
+        </ScalarVariable>
+        <ScalarVariable name="normalised" valueReference="6" description="true: normalise the step by the filtered-reference power" causality="parameter" variability="fixed">
+            <Boolean start="false"/>
+        </ScalarVariable>
+        <ScalarVariable name="regularisation" valueReference="7" description="eps of the normalised step" causality="parameter" variability="fixed">
+            <Real start="1e-06"/>
+        </ScalarVariable>
+        <ScalarVariable name="secondaryPathFile" valueReference="8" description="FIR file of the secondary-path estimate u -&gt; e (relative to resources/ or absolute)" causality="parameter" variability="fixed">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed">
+            <Real unit="s" start="0"/>
+        </ScalarVariable>
+    </ModelVariables>
+    <ModelStructure>
+        <Outputs>
+            <Unknown index="3" dependencies=""/>
+        </Outputs>
+        <InitialUnknowns>
+            <Unknown index="3"/>
+        </InitialUnknowns>
+    </ModelStructure>
+</fmiModelDescription>
