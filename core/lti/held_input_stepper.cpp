@@ -28,7 +28,8 @@ long HeldInputStepper::samplesPerStep(double h) const {
 void HeldInputStepper::prepare(double h) {
     if (!(h > 0.0) || !std::isfinite(h))
         throw std::invalid_argument("communication step " + std::to_string(h) + " is not positive");
-    if (h == preparedStep_) return;
+    // A master's grid may hand over steps that differ from the prepared one by rounding only.
+    if (std::abs(h - preparedStep_) <= 1e-12 * h) return;
     if (!system_.isDiscrete()) {
         const StateSpace d = discretizeZoh(system_, h);
         phi_ = d.A;

@@ -12,7 +12,8 @@ public:
     // period T accepts steps h = k T (k >= 1 whole samples, input held over all of them).
     explicit HeldInputStepper(StateSpace system);
 
-    // Prepares Phi and Gamma for step h; cheap when h is the step already prepared. Throws
+    // Prepares Phi and Gamma for step h; nothing to do when h is the step already prepared (to a
+    // relative 1e-12, so grid rounding does not redo the matrix exponential). Throws
     // std::invalid_argument when h does not suit a discrete system or is not positive.
     void prepare(double h);
     // x <- Phi x + Gamma u, for the step last prepared. Allocates nothing.
