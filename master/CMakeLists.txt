@@ -47,6 +47,4 @@ if(TARGET avcosim_importer)
 
   add_executable(avcosim cli/main.cpp)
   target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)
-  # `avcosim study` runs the packed units: build them with the executable.
-  add_dependencies(avcosim fmus)
 endif()

@@ -26,14 +26,25 @@ void printSummary(const RunSummary& summary) {
               << summary.output.string() << '\n';
 }
 
-struct GridOptions {
+// What `simulate` and `run` share: the file, the grid, what to record and where.
+struct RunArguments {
+    std::string file;
     std::optional<double> stop, step, start;
-    void add(CLI::App& command) {
+    std::vector<std::string> recorded;
+    std::string output;
+
+    void add(CLI::App& command, const std::string& fileHelp, const std::string& recordHelp) {
+        command.add_option("file", file, fileHelp)->required();
         command.add_option("--stop-time", stop, "stop time in s (default: DefaultExperiment)");
         command.add_option("--step", step, "communication step in s");
         command.add_option("--start-time", start, "start time in s (default: DefaultExperiment or 0)");
+        command.add_option("--record", recorded, recordHelp);
+        command.add_option("--output", output, "CSV file (default: <file name>.csv)");
     }
-    ExperimentSettings settings() const { return {start, stop, step}; }
+    RunRequest request(Algorithm algorithm) const {
+        const std::filesystem::path path(file);
+        return {{start, stop, step}, algorithm, recorded, output.empty() ? path.stem().string() + ".csv" : output};
+    }
 };
 
 int run(int argc, char** argv) {
@@ -41,25 +52,16 @@ int run(int argc, char** argv) {
     app.require_subcommand(1);
 
     CLI::App* simulate = app.add_subcommand("simulate", "run one FMI 2.0 co-simulation FMU");
-    std::string fmu;
-    std::vector<std::string> starts, recordedUnit;
-    std::string unitOutput;
-    GridOptions unitGrid;
-    simulate->add_option("fmu", fmu, "the .fmu file")->required();
-    unitGrid.add(*simulate);
+    RunArguments unit;
+    unit.add(*simulate, "the .fmu file", "variable to record (repeatable; default: every output)");
+    std::vector<std::string> starts;
     simulate->add_option("--start", starts, "NAME=VALUE start value (repeatable)");
-    simulate->add_option("--record", recordedUnit, "variable to record (repeatable; default: every output)");
-    simulate->add_option("--output", unitOutput, "CSV file (default: <unit>.csv)");
 
     CLI::App* runSystem = app.add_subcommand("run", "run an SSP system (.ssd) of FMUs");
-    std::string ssd, algorithm = "jacobi", systemOutput;
-    std::vector<std::string> recordedSystem;
-    GridOptions systemGrid;
-    runSystem->add_option("ssd", ssd, "the .ssd file")->required();
-    systemGrid.add(*runSystem);
+    RunArguments system;
+    system.add(*runSystem, "the .ssd file", "<component>.<variable> to record (default: every output)");
+    std::string algorithm = "jacobi";
     runSystem->add_option("--algorithm", algorithm, "jacobi or gauss-seidel");
-    runSystem->add_option("--record", recordedSystem, "<component>.<variable> to record (default: every output)");
-    runSystem->add_option("--output", systemOutput, "CSV file (default: <system>.csv)");
 
     CLI::App* study = app.add_subcommand("study", "run a named comparison into DIR/NAME/");
     std::string studyName, studyOutput = "results";
@@ -77,15 +79,9 @@ int run(int argc, char** argv) {
     if (*simulate) {
         std::vector<SsdParameter> startValues;
         for (const auto& s : starts) startValues.push_back(parseStartValue(s));
-        const std::filesystem::path path(fmu);
-        const RunRequest request{unitGrid.settings(), Algorithm::Jacobi, recordedUnit,
-                                 unitOutput.empty() ? path.stem().string() + ".csv" : unitOutput};
-        printSummary(simulateUnit(path, startValues, request));
+        printSummary(simulateUnit(unit.file, startValues, unit.request(Algorithm::Jacobi)));
     } else if (*runSystem) {
-        const std::filesystem::path path(ssd);
-        const RunRequest request{systemGrid.settings(), parseAlgorithm(algorithm), recordedSystem,
-                                 systemOutput.empty() ? path.stem().string() + ".csv" : systemOutput};
-        printSummary(runSystemFile(path, request));
+        printSummary(runSystemFile(system.file, system.request(parseAlgorithm(algorithm))));
     } else if (list) {
         for (const auto& entry : studies()) std::cout << entry.name << '\n';
     } else {

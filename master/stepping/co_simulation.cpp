@@ -63,9 +63,9 @@ void CoSimulation::connect(const SystemDescription& system) {
         CoupledComponent& target = components_[to];
         const auto& out = source.loaded().variable(k.startConnector, context);
         const auto& in = target.loaded().variable(k.endConnector, context);
-        if (out.causality != importer::Causality::Output)
+        if (out.causality != "output")
             throw std::runtime_error(context + ": " + k.startElement + "." + out.name + " is not an output");
-        if (in.causality != importer::Causality::Input)
+        if (in.causality != "input")
             throw std::runtime_error(context + ": " + k.endElement + "." + in.name + " is not an input");
         if (out.type != in.type)
             throw std::runtime_error(context + ": types differ (" + ssdTypeName(ssdTypeOf(out.type)) + " -> " +
@@ -113,7 +113,7 @@ void CoSimulation::resolveRecorded(std::vector<std::string> names) {
     if (names.empty()) {
         for (const auto& c : components_)
             for (const auto& v : c.loaded().description().variables) {
-                if (v.causality != importer::Causality::Output) continue;
+                if (v.causality != "output") continue;
                 const std::string column = options_.prefixColumns ? c.loaded().name + "." + v.name : v.name;
                 if (channelOf(v.type) == Channel::None)
                     notes_.push_back("String output " + column + " is not recorded");
@@ -129,7 +129,7 @@ void CoSimulation::resolveRecorded(std::vector<std::string> names) {
         switch (channelOf(v.type)) {
             case Channel::Real: realColumns_.push_back({position, c.observeReal(v.valueReference)}); break;
             case Channel::Integer: integerColumns_.push_back({position, c.observeInteger(v.valueReference)}); break;
-            case Channel::Boolean: integerColumns_.push_back({position, c.observeBoolean(v.valueReference)}); break;
+            case Channel::Boolean: booleanColumns_.push_back({position, c.observeBoolean(v.valueReference)}); break;
             case Channel::None:
                 throw std::runtime_error("recorded variable '" + column + "' is a String: only numbers go to CSV");
         }
@@ -153,6 +153,7 @@ void CoSimulation::initialize(const TimeGrid& grid) {
 void CoSimulation::record(double time, CsvRecorder& recorder) {
     for (const auto& column : realColumns_) row_[column.column] = *column.value;
     for (const auto& column : integerColumns_) row_[column.column] = static_cast<double>(*column.value);
+    for (const auto& column : booleanColumns_) row_[column.column] = *column.value ? 1.0 : 0.0;
     recorder.writeRow(time, row_);
 }
 

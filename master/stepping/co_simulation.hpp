@@ -49,13 +49,10 @@ public:
     void run(const TimeGrid& grid, CsvRecorder& recorder);
 
 private:
-    struct RealColumn {
+    template <typename T>
+    struct Column {
         std::size_t column;
-        const double* value;
-    };
-    struct IntegerColumn {
-        std::size_t column;
-        const int* value;
+        const T* value;
     };
 
     void connect(const SystemDescription& system);
@@ -70,8 +67,9 @@ private:
     std::vector<CoupledComponent> components_;
     std::vector<std::size_t> order_;
     std::vector<std::string> columnNames_, notes_;
-    std::vector<RealColumn> realColumns_;
-    std::vector<IntegerColumn> integerColumns_;
+    std::vector<Column<double>> realColumns_;
+    std::vector<Column<int>> integerColumns_;
+    std::vector<Column<bool>> booleanColumns_;
     std::vector<double> row_;
 };
 

@@ -9,8 +9,7 @@ namespace avcosim::master {
 
 class CoupledComponent {
 public:
-    // Reserves room for every variable of the unit in the observed blocks, so that addresses
-    // handed out by observe*() never move.
+    // Sizes every block for all the unit's variables: addresses from observe*() never move.
     explicit CoupledComponent(LoadedComponent loaded);
 
     const LoadedComponent& loaded() const { return loaded_; }
@@ -19,11 +18,11 @@ public:
     // Setup: where the value of a variable of this component will be after each read.
     const double* observeReal(unsigned ref) { return slot(reals_, ref); }
     const int* observeInteger(unsigned ref) { return slot(integers_, ref); }
-    const int* observeBoolean(unsigned ref) { return slot(booleans_, ref); }
+    const bool* observeBoolean(unsigned ref) { return slot(booleans_, ref); }
     // Setup: the input ref takes the value at source before each step.
     void connectReal(unsigned ref, const double* source) { connect(realInputs_, ref, source); }
     void connectInteger(unsigned ref, const int* source) { connect(integerInputs_, ref, source); }
-    void connectBoolean(unsigned ref, const int* source) { connect(booleanInputs_, ref, source); }
+    void connectBoolean(unsigned ref, const bool* source) { connect(booleanInputs_, ref, source); }
 
     // Loop: copy the connected sources into the inputs and set them.
     void pushInputs();
@@ -32,15 +31,24 @@ public:
 
 private:
     template <typename T>
-    static const T* slot(ValueBlock<T>& block, unsigned ref);
+    static const T* slot(ValueBlock<T>& block, unsigned ref) {
+        return block.at(block.indexOf(ref));
+    }
     template <typename T>
-    static void connect(InputBlock<T>& inputs, unsigned ref, const T* source);
+    static void connect(InputBlock<T>& inputs, unsigned ref, const T* source) {
+        inputs.block.indexOf(ref);
+        inputs.sources.push_back(source);
+    }
+
+    [[noreturn]] void reportNonFinite(unsigned ref, double value, double time) const;
 
     LoadedComponent loaded_;
     ValueBlock<double> reals_;
-    ValueBlock<int> integers_, booleans_;
+    ValueBlock<int> integers_;
+    ValueBlock<bool> booleans_;
     InputBlock<double> realInputs_;
-    InputBlock<int> integerInputs_, booleanInputs_;
+    InputBlock<int> integerInputs_;
+    InputBlock<bool> booleanInputs_;
 };
 
 }  // namespace avcosim::master

@@ -77,7 +77,9 @@ void writeClosedLoopSystem(const ClosedLoopDesign& design, const ClosedLoopRun& 
                                  packedFmu("ThreeCartPlant").string(),
                                  {{"u", C::Input, real}, {"d", C::Input, real}, {"am2", C::Output, real},
                                   {"am3", C::Output, real}, {"x2", C::Output, real}},
-                                 {{"structure", SsdType::String, "robust_study"}}});
+                                 {{"structure", SsdType::String, "robust_study"},
+                                  // The monolithic solution has no sensor noise: neither may the plant.
+                                  {"sensorNoiseStd", real, "0"}}});
     // Disabled: the enable time lies beyond the stop time, so the controller outputs 0 throughout.
     const double enableTime = run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0;
     system.components.push_back({"controller",

@@ -11,3 +11,13 @@ target_compile_definitions(test_master_base PRIVATE AVCOSIM_SYSTEMS_DIR="${PROJE
 add_executable(test_master_closed_loop_design closed_loop_design_test.cpp)
 target_link_libraries(test_master_closed_loop_design PRIVATE avcosim_study_support GTest::gtest_main)
 add_test(NAME master_closed_loop_design COMMAND test_master_closed_loop_design)
+
+# End to end through the packed units (build them first: the 'fmus' target).
+if(TARGET avcosim)
+  add_executable(test_master_cli cli_test.cpp command_line.cpp)
+  target_link_libraries(test_master_cli PRIVATE avcosim_master_base GTest::gtest_main)
+  target_compile_definitions(test_master_cli PRIVATE
+    AVCOSIM_EXECUTABLE="$<TARGET_FILE:avcosim>" AVCOSIM_TEST_FMU_DIR="${AVCOSIM_FMU_DIR}")
+  add_dependencies(test_master_cli avcosim)
+  add_test(NAME master_cli COMMAND test_master_cli)
+endif()
