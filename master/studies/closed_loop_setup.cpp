@@ -17,7 +17,9 @@ namespace {
 
 // LQG weights: x2 is what the study rejects; the control weight sets how hard the actuator
 // works; the noise intensities say the filter trusts the accelerometers (study: measured am2, am3).
-constexpr double kX2Weight = 1e4;
+// Jacobi adds one step of delay around the loop: with x2 weights of 1e3 and 1e4 that delay made
+// the loop diverge at h = 0.02 s, so the weight stays at 1e2 (about 10.7 dB on x2).
+constexpr double kX2Weight = 1e2;
 constexpr double kControlWeight = 1e-2;
 constexpr double kDisturbanceIntensity = 1.0;
 constexpr double kMeasurementNoiseIntensity = 1e-4;

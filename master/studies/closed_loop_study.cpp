@@ -68,7 +68,7 @@ void runClosedLoopStudy(const std::filesystem::path& folder) {
                        "20 log10(open RMS / closed RMS) of x2, " + alg, {openCsv, csv});
             }
             figure("rms_gap_" + suffix, c.rmsGapPercent, "%",
-                   "|RMS co-sim - RMS monolithic| / RMS monolithic, " + alg + ", h = " + stepLabel(h) + " s", {csv});
+                   "abs(RMS co-sim - RMS monolithic) / RMS monolithic, " + alg + ", h = " + stepLabel(h) + " s", {csv});
             figure("trajectory_error_" + suffix, c.trajectoryErrorPercent, "%",
                    "RMS(x2 co-sim - x2 monolithic) / RMS monolithic, " + alg + ", h = " + stepLabel(h) + " s", {csv});
         }
@@ -87,7 +87,9 @@ void runClosedLoopStudy(const std::filesystem::path& folder) {
         "command u is the controller's output of the previous point. Monolithic: plant and controller joined with "
         "core/lti and discretised exactly at h, driven by the d column recorded in each co-simulation CSV (held "
         "over each step, as the plant receives it); the figures `rms_gap_*` and `trajectory_error_*` say how far "
-        "each co-simulation is from it, for h = 0.02, 0.01 and 0.005 s. RMS over t in [10, 100] s.");
+        "each co-simulation is from it, for h = 0.02, 0.01 and 0.005 s. RMS over t in [10, 100] s. The "
+        "disturbance unit draws one white-noise sample per step, so d itself changes with h: compare RMS values "
+        "only at equal h, and the gaps across h.");
     std::string notes = "Stepping notes:";
     for (const auto& n : orderNotes) notes += "\n- " + n;
     if (!orderNotes.empty()) report.addParagraph(notes);
