@@ -5,10 +5,11 @@ target_compile_definitions(plant_model_tests PRIVATE
   AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
 add_test(NAME plant_model_tests COMMAND plant_model_tests)
 
-# The ThreeCartPlant's steppers, delay and the unit class driven directly.
-add_executable(three_cart_plant_tests steppers_test.cpp input_delay_test.cpp three_cart_plant_test.cpp)
-target_link_libraries(three_cart_plant_tests PRIVATE avcosim_three_cart_plant GTest::gtest_main)
-target_compile_definitions(three_cart_plant_tests PRIVATE
+# The ThreeCartPlant's steppers and delay, and both unit classes driven directly.
+add_executable(plant_unit_tests steppers_test.cpp input_delay_test.cpp three_cart_plant_test.cpp
+               disturbance_source_test.cpp)
+target_link_libraries(plant_unit_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source GTest::gtest_main)
+target_compile_definitions(plant_unit_tests PRIVATE
   AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
-target_compile_options(three_cart_plant_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
-add_test(NAME three_cart_plant_tests COMMAND three_cart_plant_tests)
+target_compile_options(plant_unit_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+add_test(NAME plant_unit_tests COMMAND plant_unit_tests)

@@ -1,7 +1,8 @@
-// Drives a ThreeCartPlant instance directly (no FMI layer): parameters by member access through
-// its registration, a Context that serves the shipped resources and keeps the log.
+// Drives a unit instance directly (no FMI layer): variables by name through its registration,
+// a Context that serves the shipped resources and keeps the log.
 #pragma once
 
+#include "disturbance_source/disturbance_source.hpp"
 #include "three_cart_plant/three_cart_plant.hpp"
 
 #include <gtest/gtest.h>
@@ -26,27 +27,20 @@ private:
     std::string name_ = "plant";
 };
 
-// A plant with its variables reachable by name.
-class PlantUnderTest {
+template <class UnitType>
+class UnitUnderTest {
 public:
-    PlantUnderTest() {
+    UnitUnderTest() {
         unit.declare(registry);
         for (const auto& v : registry.variables()) byName[v.spec.name] = &v;
     }
     double& real(const std::string& name) { return *static_cast<double*>(find(name, fmi::Type::Real).storage); }
     int& integer(const std::string& name) { return *static_cast<int*>(find(name, fmi::Type::Integer).storage); }
+    bool& boolean(const std::string& name) { return *static_cast<bool*>(find(name, fmi::Type::Boolean).storage); }
     std::string& string(const std::string& name) { return *static_cast<std::string*>(find(name, fmi::Type::String).storage); }
 
     void initialize(double startTime = 0.0) { unit.initialize(context, startTime); }
-    // One communication step with inputs u, d held from t on; outputs at t + h afterwards.
-    void step(double t, double h, double u, double d) {
-        real("u") = u;
-        real("d") = d;
-        unit.computeOutputs();
-        unit.doStep(t, h);
-    }
-
-    ThreeCartPlant unit;
+    UnitType unit;
     fmi::Registry registry;
     TestContext context;
 
@@ -58,5 +52,18 @@ private:
     }
     std::map<std::string, const fmi::Variable*> byName;
 };
+
+class PlantUnderTest : public UnitUnderTest<ThreeCartPlant> {
+public:
+    // One communication step with inputs u, d held from t on; outputs at t + h afterwards.
+    void step(double t, double h, double u, double d) {
+        real("u") = u;
+        real("d") = d;
+        unit.computeOutputs();
+        unit.doStep(t, h);
+    }
+};
+
+using SourceUnderTest = UnitUnderTest<DisturbanceSource>;
 
 }  // namespace avcosim::plant::test

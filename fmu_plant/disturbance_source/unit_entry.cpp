@@ -1,0 +1,17 @@
+// The DisturbanceSource's static facts and factory, called by the FMI export layer.
+#include "disturbance_source/disturbance_source.hpp"
+
+avcosim::fmi::UnitInfo avcosimUnitInfo() {
+    avcosim::fmi::UnitInfo info;
+    info.modelName = "DisturbanceSource";
+    info.modelIdentifier = "DisturbanceSource";
+    info.guid = "{30843179-d08e-445f-a9a8-434656e96d37}";
+    info.description = "Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), "
+                       "white noise, multisine, step or impulse; seeded and reproducible";
+    info.logCategories = {"logEvents", "logStatusError"};
+    info.units = {{"N", 1, 1, -2}, {"s", 0, 0, 1}, {"1/s", 0, 0, -1}};
+    info.defaultExperiment = {0.0, 10.0, 1e-2, 0.0};
+    return info;
+}
+
+std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() { return std::make_unique<avcosim::plant::DisturbanceSource>(); }

@@ -1,0 +1,70 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="DisturbanceSource" guid="{30843179-d08e-445f-a9a8-434656e96d37}" description="Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), white noise, multisine, step or impulse; seeded and reproducible" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+    <CoSimulation modelIdentifier="DisturbanceSource" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+    <UnitDefinitions>
+        <Unit name="N">
+            <BaseUnit kg="1" m="1" s="-2"/>
+        </Unit>
+        <Unit name="s">
+            <BaseUnit s="1"/>
+        </Unit>
+        <Unit name="1/s">
+            <BaseUnit s="-1"/>
+        </Unit>
+    </UnitDefinitions>
+    <LogCategories>
+        <Category name="logEvents"/>
+        <Category name="logStatusWarning"/>
+        <Category name="logStatusDiscard"/>
+        <Category name="logStatusError"/>
+        <Category name="logStatusFatal"/>
+        <Category name="logAll"/>
+    </LogCategories>
+    <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+    <ModelVariables>
+        <ScalarVariable name="d" valueReference="0" description="disturbance force" causality="output" variability="continuous">
+            <Real unit="N"/>
+        </ScalarVariable>
+        <ScalarVariable name="kind" valueReference="1" description="coloured_noise, white_noise, multisine, step or impulse" causality="parameter" variability="fixed" initial="exact">
+            <String start="coloured_noise"/>
+        </ScalarVariable>
+        <ScalarVariable name="noiseStd" valueReference="2" description="standard deviation of the white noise (held over each step)" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="N" start="1"/>
+        </ScalarVariable>
+        <ScalarVariable name="seed" valueReference="3" description="seed of the noise and of random multisine phases" causality="parameter" variability="fixed" initial="exact">
+            <Integer start="1"/>
+        </ScalarVariable>
+        <ScalarVariable name="filterGain" valueReference="4" description="coloured noise: gain of the colouring filter gain/(s + pole)" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="1/s" start="0.25"/>
+        </ScalarVariable>
+        <ScalarVariable name="filterPole" valueReference="5" description="coloured noise: pole of the colouring filter, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="1/s" start="0.25"/>
+        </ScalarVariable>
+        <ScalarVariable name="amplitudes" valueReference="6" description="multisine: amplitudes in N, comma-separated" causality="parameter" variability="fixed" initial="exact">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="frequencies" valueReference="7" description="multisine: frequencies in Hz, comma-separated" causality="parameter" variability="fixed" initial="exact">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="phases" valueReference="8" description="multisine: phases in rad, comma-separated (empty: all 0)" causality="parameter" variability="fixed" initial="exact">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="randomPhases" valueReference="9" description="multisine: phases drawn uniformly in [0, 2 pi) from seed" causality="parameter" variability="fixed" initial="exact">
+            <Boolean start="false"/>
+        </ScalarVariable>
+        <ScalarVariable name="stepAmplitude" valueReference="10" description="step: final value; impulse: height of the single sample" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="N" start="1"/>
+        </ScalarVariable>
+        <ScalarVariable name="stepTime" valueReference="11" description="step: when it rises; impulse: the first communication point at or after it carries the sample" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="s" start="0"/>
+        </ScalarVariable>
+    </ModelVariables>
+    <ModelStructure>
+        <Outputs>
+            <Unknown index="1" dependencies=""/>
+        </Outputs>
+        <InitialUnknowns>
+            <Unknown index="1"/>
+        </InitialUnknowns>
+    </ModelStructure>
+</fmiModelDescription>
