@@ -133,28 +133,27 @@ std::string initializationError(void (*set)(SourceUnderTest&)) {
     return "no error";
 }
 
+std::string multisineError(const char* amplitudes, const char* frequencies, const char* phases, bool randomPhases) {
+    SourceUnderTest s;
+    s.string("kind") = "multisine";
+    s.string("amplitudes") = amplitudes;
+    s.string("frequencies") = frequencies;
+    s.string("phases") = phases;
+    s.boolean("randomPhases") = randomPhases;
+    try {
+        s.unit.initialize(s.context, 0.0);
+    } catch (const fmi::UnitError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
 TEST(DisturbanceSource, ClearErrors) {
     EXPECT_NE(initializationError([](auto& s) { s.string("kind") = "pink"; }).find("'pink'"), std::string::npos);
-    EXPECT_NE(initializationError([](auto& s) {
-                  s.string("kind") = "multisine";
-                  s.string("amplitudes") = "1,2";
-                  s.string("frequencies") = "10";
-              }).find("2 amplitudes, 1 frequencies"),
-              std::string::npos);
-    EXPECT_NE(initializationError([](auto& s) {
-                  s.string("kind") = "multisine";
-                  s.string("amplitudes") = "1";
-                  s.string("frequencies") = "10 Hz";
-              }).find("frequencies: item 1"),
-              std::string::npos);
-    EXPECT_NE(initializationError([](auto& s) {
-                  s.string("kind") = "multisine";
-                  s.string("amplitudes") = "1";
-                  s.string("frequencies") = "10";
-                  s.string("phases") = "0";
-                  s.boolean("randomPhases") = true;
-              }).find("not both"),
-              std::string::npos);
+    EXPECT_NE(multisineError("1,2", "10", "", false).find("2 amplitudes, 1 frequencies"), std::string::npos);
+    EXPECT_NE(multisineError("1", "10 Hz", "", false).find("frequencies: item 1"), std::string::npos);
+    EXPECT_NE(multisineError("1", "10", "0", true).find("not both"), std::string::npos);
+    EXPECT_NE(multisineError("", "", "", false).find("at least one"), std::string::npos);
     EXPECT_NE(initializationError([](auto& s) { s.real("filterPole") = 0.0; }).find("pole"), std::string::npos);
     EXPECT_NE(initializationError([](auto& s) { s.real("noiseStd") = -1.0; }).find("standard deviation"), std::string::npos);
 }
