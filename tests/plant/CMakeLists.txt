@@ -13,3 +13,15 @@ target_compile_definitions(plant_unit_tests PRIVATE
   AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
 target_compile_options(plant_unit_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 add_test(NAME plant_unit_tests COMMAND plant_unit_tests)
+
+# Both units through the packed FMUs and their C ABI (needs the importer).
+if(TARGET avcosim_importer)
+  add_executable(plant_fmu_tests packed_fmu_test.cpp)
+  target_link_libraries(plant_fmu_tests PRIVATE avcosim_importer avcosim_plant_model GTest::gtest_main)
+  add_dependencies(plant_fmu_tests ThreeCartPlant_fmu DisturbanceSource_fmu)
+  target_compile_definitions(plant_fmu_tests PRIVATE
+    AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources"
+    AVCOSIM_PLANT_FMU="${AVCOSIM_FMU_DIR}/ThreeCartPlant.fmu"
+    AVCOSIM_SOURCE_FMU="${AVCOSIM_FMU_DIR}/DisturbanceSource.fmu")
+  add_test(NAME plant_fmu_tests COMMAND plant_fmu_tests)
+endif()
