@@ -25,3 +25,12 @@ if(TARGET avcosim_importer)
     AVCOSIM_SOURCE_FMU="${AVCOSIM_FMU_DIR}/DisturbanceSource.fmu")
   add_test(NAME plant_fmu_tests COMMAND plant_fmu_tests)
 endif()
+
+# doStep allocates nothing: malloc of the statically linked code is wrapped to count.
+add_executable(plant_allocation_tests allocation_test.cpp)
+target_link_libraries(plant_allocation_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source GTest::gtest_main)
+target_link_options(plant_allocation_tests PRIVATE -Wl,--wrap=malloc)
+target_compile_definitions(plant_allocation_tests PRIVATE
+  AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
+target_compile_options(plant_allocation_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+add_test(NAME plant_allocation_tests COMMAND plant_allocation_tests)
