@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="NlmsIdentifier" guid="{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20401}" description="NLMS identification of an FIR path under white-noise excitation, at 1600 Hz" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
-    <CoSimulation modelIdentifier="NlmsIdentifier" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+    <CoSimulation modelIdentifier="NlmsIdentifier" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
     <UnitDefinitions>
         <Unit name="s">
             <BaseUnit s="1"/>

@@ -22,6 +22,7 @@ public:
     void record(double control) { coupling_.record(control); }
     void reset() { coupling_.reset(); }
     PathContribution& couplingPath() { return coupling_; }
+    const PathContribution& couplingPath() const { return coupling_; }
 
 private:
     PathContribution coupling_;

@@ -25,6 +25,8 @@ public:
 
     FxLms& fxlms() { return fxlms_; }
     PathContribution& controlPath() { return secondaryPath_; }
+    const FxLms& fxlms() const { return fxlms_; }
+    const PathContribution& controlPath() const { return secondaryPath_; }
 
 private:
     FxLms fxlms_;

@@ -31,6 +31,9 @@ public:
     TappedDelayLine& referenceLine() { return reference_; }
     TappedDelayLine& filteredLine() { return filtered_; }
     TappedDelayLine& secondaryPathLine() { return secondaryPath_.delayLine(); }
+    const TappedDelayLine& referenceLine() const { return reference_; }
+    const TappedDelayLine& filteredLine() const { return filtered_; }
+    const TappedDelayLine& secondaryPathLine() const { return secondaryPath_.delayLine(); }
 
 private:
     FirFilter secondaryPath_;

@@ -40,6 +40,7 @@ public:
     void reset();
 
     FilteredReference& regressors() { return regressors_; }
+    const FilteredReference& regressors() const { return regressors_; }
     void setWeights(std::span<const double> weights);
 
 private:

@@ -42,6 +42,8 @@ public:
     // The full state, for saving and restoring the filter exactly.
     Eigen::MatrixXd& covarianceRoot() { return root_; }
     Eigen::VectorXd& weightVector() { return weights_; }
+    const Eigen::MatrixXd& covarianceRoot() const { return root_; }
+    const Eigen::VectorXd& weightVector() const { return weights_; }
 
 private:
     RlsOptions options_;

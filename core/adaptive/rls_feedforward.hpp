@@ -42,6 +42,10 @@ public:
     FilteredReference& regressors() { return regressors_; }
     PathContribution& secondaryPath() { return secondaryPath_; }
     CouplingCompensator* coupling() { return coupling_ ? &*coupling_ : nullptr; }
+    const Rls& rls() const { return rls_; }
+    const FilteredReference& regressors() const { return regressors_; }
+    const PathContribution& secondaryPath() const { return secondaryPath_; }
+    const CouplingCompensator* coupling() const { return coupling_ ? &*coupling_ : nullptr; }
 
 private:
     Rls rls_;

@@ -8,6 +8,8 @@
 #include "adaptive/misalignment.hpp"
 #include "adaptive/nlms.hpp"
 #include "adaptive/unit_support.hpp"
+#include "adaptive_common/filter_state.hpp"
+#include "adaptive_common/sampled_unit.hpp"
 #include "avcosim/fmi/unit.hpp"
 
 #include <optional>
@@ -59,8 +61,7 @@ public:
                                             .regularisation = regularisation_});
         truth_.clear();
         if (!trueResponseFile_.empty())
-            truth_ = adaptive::loadPathEstimate(trueResponseFile_, context.resourceDirectory(), "trueResponseFile",
-                                                adaptive::studySampleRate);
+            truth_ = loadPathParameter(context, trueResponseFile_, "trueResponseFile", "NlmsIdentifier");
         rng_.seed(unsigned(seed_));
         noise_ = std::normal_distribution<double>(0.0, excitationStd_);
         written_ = false;
@@ -69,26 +70,30 @@ public:
     }
 
     void doStep(double t, double h) override {
-        if (auto why = adaptive::samplePeriodMismatch(h, adaptive::studySampleRate, "NlmsIdentifier"))
-            throw UnitError(*why);
+        requireSamplePeriod(h, "NlmsIdentifier");
         error_ = nlms_->adapt(excitation_, response_);
-        if (nlms_->status() != adaptive::FilterStatus::running) {
-            excitation_ = error_ = 0.0;
-            throw UnitError(nlms_->message());
-        }
+        if (nlms_->status() != adaptive::FilterStatus::running) excitation_ = error_ = 0.0;
+        requireRunning(nlms_->status(), nlms_->message());
         if (!truth_.empty()) misalignment_ = adaptive::misalignmentDb(nlms_->weights(), truth_);
         excitation_ = noise_(rng_);
-        // Half a period of slack: t + h lands on writeTime only to rounding.
-        if (!written_ && !estimateFile_.empty() && t + h >= writeTime_ - 0.5 * h) {
+        // The export layer has no end-of-run call, so the estimate is written once t + h reaches writeTime.
+        if (!written_ && !estimateFile_.empty() && reachedTime(t + h, h, writeTime_)) {
             adaptive::writeFirFile(estimateFile_, {{nlms_->weights().begin(), nlms_->weights().end()},
                                                    adaptive::studySampleRate});
             written_ = true;
         }
     }
 
-    // canGetAndSetFMUstate is false: the layer never asks.
-    void saveState(StateWriter&) const override { throw UnitError("NlmsIdentifier: FMU state not supported"); }
-    void loadState(StateReader&) override { throw UnitError("NlmsIdentifier: FMU state not supported"); }
+    void saveState(StateWriter& out) const override {
+        saveFilter(out, *nlms_);
+        saveRandom(out, rng_, noise_);
+        out.value(written_);
+    }
+    void loadState(StateReader& in) override {
+        loadFilter(in, *nlms_);
+        loadRandom(in, rng_, noise_);
+        in.value(written_);
+    }
 
 private:
     double response_ = 0.0, excitation_ = 0.0, error_ = 0.0, misalignment_ = 0.0;
@@ -109,18 +114,10 @@ private:
 }  // namespace avcosim::controllers
 
 avcosim::fmi::UnitInfo avcosimUnitInfo() {
-    avcosim::fmi::UnitInfo info;
-    info.modelName = "NlmsIdentifier";
-    info.modelIdentifier = "NlmsIdentifier";
-    info.guid = "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20401}";
-    info.description = "NLMS identification of an FIR path under white-noise excitation, at 1600 Hz";
-    info.canHandleVariableCommunicationStepSize = false;
-    info.canGetAndSetFMUstate = false;
-    info.canSerializeFMUstate = false;
-    info.units = {{.name = "s", .s = 1}};
-    info.defaultExperiment = {.startTime = 0.0, .stopTime = 30000 / avcosim::adaptive::studySampleRate,
-                              .stepSize = 1.0 / avcosim::adaptive::studySampleRate};
-    return info;
+    return avcosim::controllers::adaptiveUnitInfo(
+        "NlmsIdentifier", "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20401}",
+        "NLMS identification of an FIR path under white-noise excitation, at 1600 Hz",
+        30000 / avcosim::adaptive::studySampleRate);
 }
 
 std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() {

@@ -1,0 +1,124 @@
+#include "adaptive_common/filter_state.hpp"
+
+#include <sstream>
+
+namespace avcosim::controllers {
+
+using fmi::StateReader;
+using fmi::StateWriter;
+using fmi::UnitError;
+
+namespace {
+
+void saveLine(StateWriter& out, const adaptive::TappedDelayLine& line) {
+    out.value(std::uint64_t(line.head()));
+    out.doubles({line.storage().begin(), line.storage().end()});
+}
+
+void loadLine(StateReader& in, adaptive::TappedDelayLine& line) {
+    std::uint64_t head = 0;
+    std::vector<double> storage;
+    in.value(head);
+    in.doubles(storage);
+    try {
+        line.restore(storage, std::size_t(head));
+    } catch (const std::invalid_argument& e) {
+        throw UnitError(std::string("FMU state does not fit this configuration: ") + e.what());
+    }
+}
+
+void saveWeights(StateWriter& out, std::span<const double> weights) { out.doubles({weights.begin(), weights.end()}); }
+
+// Reads saved weights into a vector of the filter's own size; `apply` installs them.
+template <class Apply>
+void loadWeights(StateReader& in, std::size_t expected, Apply&& apply) {
+    std::vector<double> weights;
+    in.doubles(weights);
+    if (weights.size() != expected)
+        throw UnitError("FMU state holds " + std::to_string(weights.size()) + " weights, the filter has " +
+                        std::to_string(expected));
+    apply(weights);
+}
+
+void saveRegressors(StateWriter& out, const adaptive::FilteredReference& r) {
+    saveLine(out, r.referenceLine());
+    saveLine(out, r.filteredLine());
+    saveLine(out, r.secondaryPathLine());
+}
+
+void loadRegressors(StateReader& in, adaptive::FilteredReference& r) {
+    loadLine(in, r.referenceLine());
+    loadLine(in, r.filteredLine());
+    loadLine(in, r.secondaryPathLine());
+}
+
+}  // namespace
+
+void saveFilter(StateWriter& out, const adaptive::Nlms& filter) {
+    saveWeights(out, filter.weights());
+    saveLine(out, filter.delayLine());
+}
+
+void loadFilter(StateReader& in, adaptive::Nlms& filter) {
+    loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.setWeights(w); });
+    loadLine(in, filter.delayLine());
+}
+
+void saveFilter(StateWriter& out, const adaptive::FxLms& filter) {
+    saveWeights(out, filter.weights());
+    saveRegressors(out, filter.regressors());
+}
+
+void loadFilter(StateReader& in, adaptive::FxLms& filter) {
+    loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.setWeights(w); });
+    loadRegressors(in, filter.regressors());
+}
+
+void saveFilter(StateWriter& out, const adaptive::FeedbackFxLms& filter) {
+    saveFilter(out, filter.fxlms());
+    saveLine(out, filter.controlPath().controlHistory());
+}
+
+void loadFilter(StateReader& in, adaptive::FeedbackFxLms& filter) {
+    loadFilter(in, filter.fxlms());
+    loadLine(in, filter.controlPath().controlHistory());
+}
+
+void saveFilter(StateWriter& out, const adaptive::RlsFeedforward& filter) {
+    const auto& root = filter.rls().covarianceRoot();
+    saveWeights(out, filter.weights());
+    saveWeights(out, {root.data(), std::size_t(root.size())});
+    saveRegressors(out, filter.regressors());
+    saveLine(out, filter.secondaryPath().controlHistory());
+    if (const auto* coupling = filter.coupling()) saveLine(out, coupling->couplingPath().controlHistory());
+}
+
+void loadFilter(StateReader& in, adaptive::RlsFeedforward& filter) {
+    auto& rls = filter.rls();
+    loadWeights(in, rls.order(), [&](const std::vector<double>& w) {
+        rls.weightVector() = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
+    });
+    auto& root = rls.covarianceRoot();
+    loadWeights(in, std::size_t(root.size()), [&](const std::vector<double>& s) {
+        root = Eigen::Map<const Eigen::MatrixXd>(s.data(), root.rows(), root.cols());
+    });
+    loadRegressors(in, filter.regressors());
+    loadLine(in, filter.secondaryPath().controlHistory());
+    if (auto* coupling = filter.coupling()) loadLine(in, coupling->couplingPath().controlHistory());
+}
+
+void saveRandom(StateWriter& out, const std::mt19937& generator, const std::normal_distribution<double>& noise) {
+    std::ostringstream text;
+    text << generator << ' ' << noise;
+    out.text(text.str());
+}
+
+void loadRandom(StateReader& in, std::mt19937& generator, std::normal_distribution<double>& noise) {
+    std::string saved;
+    in.text(saved);
+    std::istringstream text(saved);
+    text >> generator >> noise;
+    if (!text) throw UnitError("FMU state: the excitation generator's state cannot be read");
+}
+
+}  // namespace avcosim::controllers

@@ -1,0 +1,30 @@
+// Saving and restoring the internal state of the adaptive filters for fmi2Get/SetFMUstate:
+// weights, every delay line (storage and position), RLS's covariance root and the excitation
+// generator. Each load reads back exactly what the matching save wrote, and throws
+// fmi::UnitError when the saved sizes do not fit the filter (a state of another configuration).
+#pragma once
+
+#include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/fxlms.hpp"
+#include "adaptive/nlms.hpp"
+#include "adaptive/rls_feedforward.hpp"
+#include "avcosim/fmi/unit.hpp"
+
+#include <random>
+
+namespace avcosim::controllers {
+
+void saveFilter(fmi::StateWriter& out, const adaptive::Nlms& filter);
+void loadFilter(fmi::StateReader& in, adaptive::Nlms& filter);
+void saveFilter(fmi::StateWriter& out, const adaptive::FxLms& filter);
+void loadFilter(fmi::StateReader& in, adaptive::FxLms& filter);
+void saveFilter(fmi::StateWriter& out, const adaptive::FeedbackFxLms& filter);
+void loadFilter(fmi::StateReader& in, adaptive::FeedbackFxLms& filter);
+void saveFilter(fmi::StateWriter& out, const adaptive::RlsFeedforward& filter);
+void loadFilter(fmi::StateReader& in, adaptive::RlsFeedforward& filter);
+
+// The generator and the distribution (which may hold a second normal value in reserve).
+void saveRandom(fmi::StateWriter& out, const std::mt19937& generator, const std::normal_distribution<double>& noise);
+void loadRandom(fmi::StateReader& in, std::mt19937& generator, std::normal_distribution<double>& noise);
+
+}  // namespace avcosim::controllers

@@ -1,0 +1,59 @@
+// FeedbackFxlmsController: feedback FxLMS in internal-model form (Annex C2). Only the residual e
+// is measured; the reference is regenerated as e minus the predicted effect of the controls
+// already sent (secondary-path estimate from an FIR file). Open loop (u = 0) until enableTime.
+#include "adaptive/feedback_fxlms.hpp"
+#include "adaptive_common/filter_state.hpp"
+#include "adaptive_common/sampled_unit.hpp"
+#include "avcosim/fmi/unit.hpp"
+
+#include <optional>
+
+namespace avcosim::controllers {
+
+using namespace avcosim::fmi;
+
+class FeedbackFxlmsController final : public Unit {
+public:
+    void declare(Registry& r) override {
+        r.real(error_, {.name = "e", .causality = Causality::input, .description = "residual at the error sensor"});
+        r.real(control_, {.name = "u", .causality = Causality::output,
+                          .description = "control command (computed at each step from e)"});
+        r.real(reference_, {.name = "regeneratedReference", .causality = Causality::output,
+                            .description = "disturbance estimate e - S_hat u fed to the FxLMS filter"});
+        parameters_.declare(r);
+    }
+
+    void initialize(const Context& context, double) override {
+        filter_.emplace(parameters_.options(kName), parameters_.secondaryPath(context, kName));
+        control_ = reference_ = 0.0;
+    }
+
+    void doStep(double t, double h) override {
+        requireSamplePeriod(h, kName);
+        if (!reachedTime(t, h, parameters_.enableTime)) return;
+        control_ = filter_->step(error_);
+        reference_ = filter_->regeneratedReference();
+        requireRunning(filter_->status(), filter_->message());
+    }
+
+    void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
+    void loadState(StateReader& in) override { loadFilter(in, *filter_); }
+
+private:
+    static constexpr const char* kName = "FeedbackFxlmsController";
+    double error_ = 0.0, control_ = 0.0, reference_ = 0.0;
+    FxlmsParameters parameters_{.length = 800, .stepSize = 1.8e-7};  // Annex C2
+    std::optional<adaptive::FeedbackFxLms> filter_;
+};
+
+}  // namespace avcosim::controllers
+
+avcosim::fmi::UnitInfo avcosimUnitInfo() {
+    return avcosim::controllers::adaptiveUnitInfo(
+        "FeedbackFxlmsController", "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20403}",
+        "Feedback FxLMS controller (reference regenerated from the residual), at 1600 Hz", 60.0);
+}
+
+std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() {
+    return std::make_unique<avcosim::controllers::FeedbackFxlmsController>();
+}

@@ -1,0 +1,91 @@
+// RlsFeedforwardController: filtered-reference RLS feedforward control (Annex C3) in the
+// "modified" form, with optional compensation of the feedback coupling from the actuator to the
+// reference sensor (coupling-path estimate from an FIR file). Open loop (u = 0) until enableTime.
+#include "adaptive/rls_feedforward.hpp"
+#include "adaptive_common/filter_state.hpp"
+#include "adaptive_common/sampled_unit.hpp"
+#include "avcosim/fmi/unit.hpp"
+
+#include <optional>
+
+namespace avcosim::controllers {
+
+using namespace avcosim::fmi;
+
+class RlsFeedforwardController final : public Unit {
+public:
+    void declare(Registry& r) override {
+        r.real(reference_, {.name = "x", .causality = Causality::input,
+                            .description = "measured reference (carries the feedback coupling)"});
+        r.real(error_, {.name = "e", .causality = Causality::input, .description = "residual at the error sensor"});
+        r.real(control_, {.name = "u", .causality = Causality::output,
+                          .description = "control command (computed at each step from x and e)"});
+        r.real(compensated_, {.name = "compensatedReference", .causality = Causality::output,
+                              .description = "reference with the predicted coupling removed (x when no coupling file)"});
+        r.integer(order_, {.name = "order", .causality = Causality::parameter, .variability = Variability::fixed,
+                           .description = "number of control filter taps"});
+        r.real(forgettingFactor_, {.name = "forgettingFactor", .causality = Causality::parameter,
+                                   .variability = Variability::fixed, .description = "lambda in (0, 1]"});
+        r.real(initialInverseCovariance_, {.name = "initialInverseCovariance", .causality = Causality::parameter,
+                                           .variability = Variability::fixed,
+                                           .description = "p0 of P(0) = p0 I, positive"});
+        r.string(secondaryPathFile_, {.name = "secondaryPathFile", .causality = Causality::parameter,
+                                      .variability = Variability::fixed,
+                                      .description = "FIR file of the secondary-path estimate u -> e (relative to "
+                                                     "resources/ or absolute)"});
+        r.string(couplingPathFile_, {.name = "couplingPathFile", .causality = Causality::parameter,
+                                     .variability = Variability::fixed,
+                                     .description = "FIR file of the feedback-coupling estimate u -> x (empty: no "
+                                                    "compensation)"});
+        declareEnableTime(r, enableTime_);
+    }
+
+    void initialize(const Context& context, double) override {
+        if (order_ < 1)
+            throw UnitError("RlsFeedforwardController: order must be at least 1, not " + std::to_string(order_));
+        std::vector<double> coupling;
+        if (!couplingPathFile_.empty())
+            coupling = loadPathParameter(context, couplingPathFile_, "couplingPathFile", "RlsFeedforwardController");
+        filter_.emplace(adaptive::RlsOptions{.order = std::size_t(order_), .forgettingFactor = forgettingFactor_,
+                                             .initialInverseCovariance = initialInverseCovariance_},
+                        loadPathParameter(context, secondaryPathFile_, "secondaryPathFile", "RlsFeedforwardController"),
+                        std::move(coupling));
+        control_ = 0.0;
+        compensated_ = reference_;
+    }
+
+    void doStep(double t, double h) override {
+        requireSamplePeriod(h, "RlsFeedforwardController");
+        if (!reachedTime(t, h, enableTime_)) {
+            compensated_ = reference_;
+            return;
+        }
+        control_ = filter_->step(reference_, error_);
+        compensated_ = filter_->compensatedReference();
+        requireRunning(filter_->status(), filter_->message());
+    }
+
+    void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
+    void loadState(StateReader& in) override { loadFilter(in, *filter_); }
+
+private:
+    double reference_ = 0.0, error_ = 0.0, control_ = 0.0, compensated_ = 0.0;
+    int order_ = 70;                          // Annex C3
+    double forgettingFactor_ = 1.0;           // Annex C3
+    double initialInverseCovariance_ = 2e-8;  // Annex C3: P0 = I / 5e7
+    std::string secondaryPathFile_, couplingPathFile_;
+    double enableTime_ = 0.0;
+    std::optional<adaptive::RlsFeedforward> filter_;
+};
+
+}  // namespace avcosim::controllers
+
+avcosim::fmi::UnitInfo avcosimUnitInfo() {
+    return avcosim::controllers::adaptiveUnitInfo(
+        "RlsFeedforwardController", "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20404}",
+        "Filtered-reference RLS feedforward controller with feedback-coupling compensation, at 1600 Hz", 60.0);
+}
+
+std::unique_ptr<avcosim::fmi::Unit> avcosimMakeUnit() {
+    return std::make_unique<avcosim::controllers::RlsFeedforwardController>();
+}

@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="RlsFeedforwardController" guid="{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20404}" description="Filtered-reference RLS feedforward controller with feedback-coupling compensation, at 1600 Hz" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+    <CoSimulation modelIdentifier="RlsFeedforwardController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+    <UnitDefinitions>
+        <Unit name="s">
+            <BaseUnit s="1"/>
+        </Unit>
+    </UnitDefinitions>
+    <LogCategories>
+        <Category name="logEvents"/>
+        <Category name="logStatusWarning"/>
+        <Category name="logStatusDiscard"/>
+        <Category name="logStatusError"/>
+        <Category name="logStatusFatal"/>
+        <Category name="logAll"/>
+    </LogCategories>
+    <DefaultExperiment startTime="0" stopTime="60" stepSize="0.000625"/>
+    <ModelVariables>
+        <ScalarVariable name="x" valueReference="0" description="measured reference (carries the feedback coupling)" causality="input" variability="continuous">
+            <Real start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="e" valueReference="1" description="residual at the error sensor" causality="input" variability="continuous">
+            <Real start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="u" valueReference="2" description="control command (computed at each step from x and e)" causality="output" variability="continuous">
+            <Real/>
+        </ScalarVariable>
+        <ScalarVariable name="compensatedReference" valueReference="3" description="reference with the predicted coupling removed (x when no coupling file)" causality="output" variability="continuous">
+            <Real/>
+        </ScalarVariable>
+        <ScalarVariable name="order" valueReference="4" description="number of control filter taps" causality="parameter" variability="fixed">
+            <Integer start="70"/>
+        </ScalarVariable>
+        <ScalarVariable name="forgettingFactor" valueReference="5" description="lambda in (0, 1]" causality="parameter" variability="fixed">
+            <Real start="1"/>
+        </ScalarVariable>
+        <ScalarVariable name="initialInverseCovariance" valueReference="6" description="p0 of P(0) = p0 I, positive" causality="parameter" variability="fixed">
+            <Real start="2e-08"/>
+        </ScalarVariable>
+        <ScalarVariable name="secondaryPathFile" valueReference="7" description="FIR file of the secondary-path estimate u -&gt; e (relative to resources/ or absolute)" causality="parameter" variability="fixed">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="couplingPathFile" valueReference="8" description="FIR file of the feedback-coupling estimate u -&gt; x (empty: no compensation)" causality="parameter" variability="fixed">
+            <String start=""/>
+        </ScalarVariable>
+        <ScalarVariable name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed">
+            <Real unit="s" start="0"/>
+        </ScalarVariable>
+    </ModelVariables>
+    <ModelStructure>
+        <Outputs>
+            <Unknown index="3" dependencies=""/>
+            <Unknown index="4" dependencies=""/>
+        </Outputs>
+        <InitialUnknowns>
+            <Unknown index="3"/>
+            <Unknown index="4"/>
+        </InitialUnknowns>
+    </ModelStructure>
+</fmiModelDescription>
