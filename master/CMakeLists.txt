@@ -44,6 +44,10 @@ if(TARGET avcosim_importer)
     studies/study_registry.cpp
     studies/closed_loop_study.cpp)
   target_link_libraries(avcosim_studies PUBLIC avcosim_master avcosim_study_support)
+  add_subdirectory(studies/adaptive)
+  if(TARGET avcosim_adaptive_studies)
+    target_link_libraries(avcosim_studies PUBLIC avcosim_adaptive_studies)
+  endif()
 
   add_executable(avcosim cli/main.cpp)
   target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)

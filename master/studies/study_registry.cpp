@@ -1,5 +1,6 @@
 #include "studies/study_registry.hpp"
 
+#include "studies/adaptive/identification_study.hpp"
 #include "studies/closed_loop_study.hpp"
 
 #include <stdexcept>
@@ -10,6 +11,8 @@ const std::vector<StudyEntry>& studies() {
     static const std::vector<StudyEntry> all{
         {"closed_loop", "robust-study plant with an LQG controller: Jacobi and Gauss-Seidel vs the monolithic solution",
          runClosedLoopStudy},
+        {"identification", "NLMS identification of the four paths of the adaptive-study plant, lengths 500/800/1000",
+         adaptive_study::runIdentificationStudy},
     };
     return all;
 }
