@@ -131,6 +131,12 @@ void Component::exitInitializationMode() {
     phase_ = Phase::stepComplete;
 }
 
+void Component::terminate() {
+    // Only a unit that completed initialization has a run to finish.
+    if (unitState_ == UnitState::initialized) unit_->terminate();
+    phase_ = Phase::terminated;
+}
+
 void Component::reset() {
     rebuildUnit(false);
     unitState_ = UnitState::fresh;

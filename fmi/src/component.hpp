@@ -58,7 +58,7 @@ public:
                          double stopTime);
     void enterInitializationMode();
     void exitInitializationMode();
-    void terminate() { phase_ = Phase::terminated; }
+    void terminate();
     void reset();
 
     void getReal(const fmi2ValueReference vr[], std::size_t n, fmi2Real values[]);

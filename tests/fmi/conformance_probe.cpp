@@ -3,6 +3,7 @@
 // parameter, a String read from a resource file at initialization, hidden state, a log category,
 // and a switch that makes every step fail with StepDiscarded.
 #include <fstream>
+#include <string>
 
 #include "avcosim/fmi/unit.hpp"
 
@@ -38,6 +39,7 @@ public:
     }
 
     void initialize(const Context& context, double) override {
+        context_ = &context;
         const std::string path = context.resourceDirectory() + "/" + greetingFile_;
         std::ifstream in(path);
         if (!in) throw UnitError("ConformanceProbe: cannot open greeting resource '" + path + "'");
@@ -62,6 +64,10 @@ public:
         computeOutputs();
     }
 
+    void terminate() override {
+        context_->log("logProbe", "finished after " + std::to_string(steps_ - stepOffset_) + " steps");
+    }
+
     void saveState(StateWriter& out) const override { out.value(hiddenSum_); }
     void loadState(StateReader& in) override { in.value(hiddenSum_); }
 
@@ -75,6 +81,7 @@ private:
     std::string greetingFile_ = "greeting.txt";
     double gainSquared_ = 4.0;
     double hiddenSum_ = 0.0;  // not a declared variable: travels through saveState/loadState
+    const Context* context_ = nullptr;
 };
 
 }  // namespace avcosim::fmi::probe

@@ -121,6 +121,17 @@ TEST_F(Layer, UnitFailurePutsTheInstanceInErrorUntilReset) {
     EXPECT_STREQ(text, "hello from the probe");
 }
 
+TEST_F(Layer, TerminateEndsTheUnitsRun) {
+    ASSERT_NE(make(true), nullptr);
+    start();
+    ASSERT_EQ(fmi2DoStep(c_, 0.0, 0.1, fmi2True), fmi2OK);
+    ASSERT_EQ(fmi2DoStep(c_, 0.1, 0.1, fmi2True), fmi2OK);
+    EXPECT_FALSE(log_.has("finished after"));
+    ASSERT_EQ(fmi2Terminate(c_), fmi2OK);
+    EXPECT_TRUE(log_.has("logProbe: finished after 2 steps"));
+    EXPECT_EQ(fmi2DoStep(c_, 0.2, 0.1, fmi2True), fmi2Error);
+}
+
 TEST_F(Layer, LogCategoriesFilterUnitMessagesButNeverErrors) {
     ASSERT_NE(make(false), nullptr);
     start();

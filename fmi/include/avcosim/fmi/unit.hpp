@@ -110,6 +110,8 @@ public:
     virtual void computeOutputs() {}
     // Advance from t to t + h with the current inputs; outputs at t + h afterwards.
     virtual void doStep(double t, double h) = 0;
+    // End of the run (fmi2Terminate): write what outlives the run, e.g. an identified model.
+    virtual void terminate() {}
     // Internal state beyond the declared variables, for fmi2Get/SetFMUstate.
     virtual void saveState(StateWriter& out) const = 0;
     virtual void loadState(StateReader& in) = 0;
