@@ -10,6 +10,7 @@ add_library(avcosim_robust STATIC
   mu_upper_bound.cpp
   mu_lower_bound.cpp
   mu_analysis.cpp
+  uncertain_system.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)
