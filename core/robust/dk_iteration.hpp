@@ -1,0 +1,57 @@
+// mu-synthesis by DK iteration: K-step = H-infinity synthesis on the D-scaled plant, D-step =
+// the mu upper bound's D-scales over a frequency grid fitted by stable minimum-phase rational
+// functions. The real parameters are covered by complex scalars (complex mu); the mixed mu
+// upper bound (real parameters as real) of every controller is evaluated and reported too.
+#pragma once
+
+#include "hinf_synthesis.hpp"
+#include "uncertain_system.hpp"
+
+#include <string>
+#include <vector>
+
+namespace avcosim::robust {
+
+struct DkOptions {
+    std::vector<double> frequencies;  // grid of the D-step and of the mu checks (required)
+    int maxIterations = 8;            // K-steps after the first (unscaled) H-infinity design
+    double relativeImprovement = 1e-3;  // stop when the best peak mu improves by less than this
+    int maxScalingOrder = 4;          // order of each fitted D-scale, at most
+    double scalingFitTolerance = 0.05;  // max log10 error accepted before trying a higher order
+    bool evaluateMixedMu = true;      // mixed upper bound of each iteration's controller
+    HinfOptions hinf;
+};
+
+struct DkIterationLog {
+    int iteration = 0;              // 0: H-infinity on the unscaled plant
+    double muPeak = 0.0;            // complex mu upper bound of the closed loop (robust performance)
+    double muPeakFrequency = 0.0;
+    double mixedMuPeak = 0.0;       // mixed upper bound (0 when not evaluated)
+    double gamma = 0.0;             // verified gamma of the K-step on the scaled plant
+    int controllerOrder = 0;
+    std::vector<int> scalingOrders;  // order of the fitted D of each uncertainty block used in this K-step
+    double scalingFitError = 0.0;   // worst max log10 error of those fits
+    bool closedLoopStable = false;  // nominal closed loop, checked on the unscaled plant
+    double seconds = 0.0;           // K-step, analysis and the following D-step
+};
+
+struct DkResult {
+    lti::StateSpace controller;   // the best (lowest complex mu) controller
+    double mu = 0.0;              // its complex mu peak on the grid
+    double mixedMu = 0.0;         // its mixed mu peak (0 when not evaluated)
+    int bestIteration = 0;
+    // The iteration whose controller has the lowest mixed mu, and that mu (when evaluated).
+    int bestMixedIteration = 0;
+    double bestMixedMu = 0.0;
+    lti::StateSpace bestMixedController;
+    std::vector<DkIterationLog> log;
+    std::string stopReason;
+};
+
+// plant: the generalized plant with Delta channels; its other inputs are [w; u] (the last
+// nControls are controls) and other outputs [z; y] (the last nMeasurements are measurements).
+// Throws std::invalid_argument for an empty grid or inconsistent options, and what
+// hinfSynthesis throws for the first design.
+DkResult dkIteration(const UncertainSystem& plant, int nMeasurements, int nControls, const DkOptions& options);
+
+}  // namespace avcosim::robust

@@ -1,0 +1,34 @@
+// Robust stability and robust performance of a closed loop with uncertainty, as mu over a
+// frequency grid (margins are 1 / peak mu: the uncertainty may grow by that factor).
+#pragma once
+
+#include "mu_analysis.hpp"
+#include "uncertain_system.hpp"
+
+#include <vector>
+
+namespace avcosim::robust {
+
+// How the real parameters enter the structure: as repeated real scalars (the mixed problem), or
+// covered by independent complex scalars (the complex problem of DK iteration; its mu is >= the
+// mixed one).
+enum class RealParameters { AsReal, AsComplex };
+
+// Each repeated real scalar of size r replaced by r complex 1x1 blocks.
+BlockStructure complexCover(const BlockStructure& blocks);
+
+// mu of M11 (the Delta channels) of a closed loop (no controls left). The nominal loop must be
+// stable (std::invalid_argument otherwise).
+MuAnalysis robustStability(const UncertainSystem& closedLoop, const std::vector<double>& frequencies,
+                           RealParameters reals = RealParameters::AsReal, bool withLowerBound = true);
+
+// The closed loop with zero inputs or outputs appended to its performance signals so that
+// w -> z is square (a full complex performance block of size max(w, z) has the same mu).
+lti::StateSpace squaredForPerformance(const UncertainSystem& closedLoop);
+
+// mu of the whole closed loop with a full complex performance block over w -> z appended;
+// robust performance holds (on the grid) when peakUpper < 1.
+MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vector<double>& frequencies,
+                             RealParameters reals = RealParameters::AsReal, bool withLowerBound = true);
+
+}  // namespace avcosim::robust
