@@ -1,0 +1,14 @@
+# The robust study's design problem (thesis ch. 4, Annex A) as code: weights, the design model of
+# the carts, the generalized plant, its uncertain LFT, the H-infinity design and mu analyses.
+add_library(avcosim_robust_problem STATIC
+  first_order_weight.cpp
+  study_weights.cpp
+  cart_model.cpp
+  generalized_plant.cpp
+  real_parameter.cpp
+  real_parameter_lft.cpp
+  uncertain_plant.cpp
+  hinf_design.cpp
+  closed_loop_analysis.cpp)
+target_include_directories(avcosim_robust_problem PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(avcosim_robust_problem PUBLIC avcosim_lti avcosim_robust avcosim_plant_model)

@@ -1,0 +1,180 @@
+// The generalized plant of Annex A built from named blocks: its size and signals, every channel
+// against the product of the blocks' own frequency responses, the uncertainty channels, and the
+// real parameters pulled out as an LFT.
+#include "lti/frequency_response.hpp"
+#include "lti/interconnect.hpp"
+#include "model/linear_models.hpp"
+#include "robust_problem/cart_model.hpp"
+#include "robust_problem/first_order_weight.hpp"
+#include "robust_problem/generalized_plant.hpp"
+#include "robust_problem/study_weights.hpp"
+#include "robust_problem/uncertain_plant.hpp"
+#include "study_structure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <complex>
+
+namespace avcosim::robust_problem {
+namespace {
+
+using testing::robustStudyStructure;
+using Strings = std::vector<std::string>;
+
+std::complex<double> at(const lti::StateSpace& siso, double w) { return lti::freqResponse(siso, w)(0, 0); }
+
+Eigen::Index column(const lti::StateSpace& s, const std::string& name) {
+    return std::find(s.inputs.begin(), s.inputs.end(), name) - s.inputs.begin();
+}
+Eigen::Index row(const lti::StateSpace& s, const std::string& name) {
+    return std::find(s.outputs.begin(), s.outputs.end(), name) - s.outputs.begin();
+}
+
+TEST(FirstOrderWeight, HasTheThreeMagnitudesOfMakeweight) {
+    const lti::StateSpace w = actuatorUncertaintyWeight("u", "z");
+    EXPECT_NEAR(std::abs(at(w, 0.0)), 0.4, 1e-12);
+    EXPECT_NEAR(std::abs(at(w, 2.0)), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(at(w, 1e9)), 1.5, 1e-8);
+    EXPECT_NEAR(firstOrderWeightPole(0.4, 2.0, 1.5), 2.0 * std::sqrt(1.25 / 0.84), 1e-12);
+    EXPECT_THROW(firstOrderWeight(0.4, 2.0, 0.9), std::invalid_argument);  // never crosses 1
+    EXPECT_THROW(firstOrderWeight(0.4, 0.0, 1.5), std::invalid_argument);
+}
+
+TEST(CartModel, IsTheMechanicalModelWithoutDirectForceTerms) {
+    const lti::StateSpace carts = studyCartModel(robustStudyStructure());
+    const lti::StateSpace mech = plant::mechanicalModel(robustStudyStructure());
+    EXPECT_EQ(carts.outputs, (Strings{"xm2", "am2", "am3"}));
+    EXPECT_TRUE(carts.D.isZero());
+    EXPECT_EQ(carts.A, mech.A);
+    // a3 of the physical model = the study's am3 + fs / m3 (force on cart 3).
+    for (const double w : {0.5, 2.0, 9.0}) {
+        const Eigen::MatrixXcd study = lti::freqResponse(carts, w), physical = lti::freqResponse(mech, w);
+        EXPECT_LT(std::abs(physical(row(mech, "a3"), 0) - study(2, 0) - 1.0), 1e-12);
+        EXPECT_LT(std::abs(physical(row(mech, "a2"), 1) - study(1, 1)), 1e-12);
+    }
+}
+
+TEST(GeneralizedPlant, HasElevenStatesAndTheStudysSignals) {
+    const lti::StateSpace P = generalizedPlant(robustStudyStructure());
+    EXPECT_EQ(P.states(), 11);
+    EXPECT_EQ(P.inputs, (Strings{"dist", "noise1", "noise2", "u"}));
+    EXPECT_EQ(P.outputs, (Strings{"e1", "e2", "e3", "m1", "m2"}));
+    // D12 = Wu(inf) = 15 on e1; D21 = diag(0.001, 0.05): the rank conditions of H-infinity hold.
+    EXPECT_NEAR(P.D(0, 3), 15.0, 1e-12);
+    EXPECT_NEAR(P.D(3, 1), kNoiseGainAm2, 1e-15);
+    EXPECT_NEAR(P.D(4, 2), kNoiseGainAm3, 1e-15);
+    EXPECT_EQ(P.D(3, 2), 0.0);
+    EXPECT_EQ(P.D(4, 1), 0.0);
+}
+
+TEST(GeneralizedPlant, EveryChannelIsTheProductOfItsBlocks) {
+    const lti::StateSpace P = generalizedPlant(robustStudyStructure());
+    const lti::StateSpace carts = studyCartModel(robustStudyStructure());
+    const lti::StateSpace act = nominalActuator(), wp = performanceWeight(), wacc3 = accelerationWeight(),
+                          wu = controlWeight(), wdist = disturbanceColouring();
+    for (const double w : {0.05, 0.3, 1.4, 2.6, 7.0, 60.0}) {
+        const Eigen::MatrixXcd G = lti::freqResponse(P, w);
+        const Eigen::MatrixXcd C = lti::freqResponse(carts, w);  // rows xm2, am2, am3; columns fs, ds
+        const double tol = 1e-11 * (1.0 + G.norm());
+        const auto expect = [&](const char* out, const char* in, std::complex<double> value) {
+            EXPECT_LT(std::abs(G(row(P, out), column(P, in)) - value), tol) << in << " -> " << out << " at " << w;
+        };
+        expect("e1", "u", at(wu, w));
+        expect("e1", "dist", 0.0);
+        expect("e2", "dist", at(wp, w) * C(1, 1) * at(wdist, w));
+        expect("e3", "dist", at(wacc3, w) * C(2, 1) * at(wdist, w));
+        expect("e2", "u", at(wp, w) * C(1, 0) * at(act, w));
+        expect("e3", "u", at(wacc3, w) * C(2, 0) * at(act, w));
+        expect("m1", "dist", C(1, 1) * at(wdist, w));
+        expect("m2", "u", C(2, 0) * at(act, w));
+        expect("m1", "noise1", kNoiseGainAm2);
+        expect("m2", "noise2", kNoiseGainAm3);
+        expect("m1", "noise2", 0.0);
+        expect("e2", "noise1", 0.0);
+    }
+}
+
+TEST(GeneralizedPlant, SharedNoiseMakesD21RankDeficient) {
+    const lti::StateSpace P = generalizedPlant(robustStudyStructure(), {SensorNoise::Shared, false});
+    EXPECT_EQ(P.inputs, (Strings{"dist", "noise", "u"}));
+    const Eigen::MatrixXd D21 = P.D.block(3, 0, 2, 2);
+    EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(D21).rank(), 1);
+}
+
+TEST(GeneralizedPlant, UncertaintyChannelsCarryTheWeightsAndVanishAtZero) {
+    const lti::StateSpace U = generalizedPlant(robustStudyStructure(), {SensorNoise::Independent, true});
+    const lti::StateSpace P = generalizedPlant(robustStudyStructure());
+    EXPECT_EQ(U.states(), 13);
+    EXPECT_EQ(U.inputs, (Strings{"wT", "wunc", "dist", "noise1", "noise2", "u"}));
+    EXPECT_EQ(U.outputs, (Strings{"zT", "zunc", "e1", "e2", "e3", "m1", "m2"}));
+    const lti::StateSpace nominalPart = lti::selectSignals(U, P.outputs, P.inputs);
+    const lti::StateSpace act = nominalActuator();
+    for (const double w : {0.2, 2.0, 30.0}) {
+        EXPECT_LT((lti::freqResponse(nominalPart, w) - lti::freqResponse(P, w)).norm(), 1e-10);
+        const Eigen::MatrixXcd G = lti::freqResponse(U, w);
+        const auto wunmod = at(unmodelledDynamicsWeight("a", "b"), w);
+        const auto wunc = at(actuatorUncertaintyWeight("a", "b"), w);
+        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "u")) - kDelayUncertaintyBound * wunmod * at(act, w)), 1e-10);
+        EXPECT_LT(std::abs(G(row(U, "zunc"), column(U, "u")) - kActuatorUncertaintyBound * wunc), 1e-10);
+        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "wunc")) - kDelayUncertaintyBound * wunmod * at(act, w)), 1e-10);
+        // The force error wT enters where fs does, after the actuator.
+        EXPECT_LT(std::abs(G(row(U, "m2"), column(U, "wT")) * at(act, w) - G(row(U, "m2"), column(U, "u"))), 1e-10);
+    }
+}
+
+TEST(UncertainPlant, PullsKAndBOutWithMultiplicityThree) {
+    const UncertainPlant U = uncertainGeneralizedPlant(robustStudyStructure(), studyParameters());
+    ASSERT_EQ(U.blocks.size(), 4u);
+    EXPECT_EQ(U.blockNames, (Strings{"k", "b", "deltaT", "unc"}));
+    // k multiplies the 3x3 stiffness pattern of rank 3 (four springs on three carts); b likewise.
+    EXPECT_EQ(U.blocks[0].size, 3);
+    EXPECT_EQ(U.blocks[0].kind, robust::BlockKind::RepeatedReal);
+    EXPECT_EQ(U.blocks[1].size, 3);
+    EXPECT_EQ(U.uncertaintyChannels(), 8);
+    EXPECT_EQ(U.lft.states(), 13);
+    EXPECT_EQ(complexified(U.blocks).size(), 8u);
+}
+
+TEST(UncertainPlant, IndependentSpringsAreEightScalarParameters) {
+    const auto parameters = independentSpringParameters(robustStudyStructure());
+    const UncertainPlant U = uncertainGeneralizedPlant(robustStudyStructure(), parameters);
+    ASSERT_EQ(U.blocks.size(), 10u);
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(U.blocks[i].size, 1) << U.blockNames[i];
+}
+
+// Closing the real channels with delta_i I and the dynamic ones with constants must give the
+// plant built directly at those values.
+TEST(UncertainPlant, ClosingTheLftGivesThePerturbedPlant) {
+    const auto& s = robustStudyStructure();
+    for (const auto& parameters : {studyParameters(), independentSpringParameters(s)}) {
+        const UncertainPlant U = uncertainGeneralizedPlant(s, parameters);
+        std::vector<double> deltas;
+        for (std::size_t i = 0; i < parameters.size(); ++i) deltas.push_back(i % 2 ? -0.7 : 0.45 + 0.05 * i);
+        const double dT = -0.8, dUnc = 0.6;
+        Eigen::VectorXd diagonal(U.uncertaintyChannels());
+        Eigen::Index at = 0;
+        for (std::size_t b = 0; b < U.blocks.size(); ++b) {
+            const double value = b < parameters.size() ? deltas[b] : (U.blockNames[b] == "deltaT" ? dT : dUnc);
+            diagonal.segment(at, U.blocks[b].size).setConstant(value);
+            at += U.blocks[b].size;
+        }
+        const Eigen::Index r = U.uncertaintyChannels();
+        const lti::StateSpace direct = perturbedGeneralizedPlant(
+            s, parameters, deltas, lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dT)),
+            lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dUnc)));
+        for (const double w : {0.3, 1.7, 3.1}) {
+            const Eigen::MatrixXcd M = lti::freqResponse(U.lft, w);
+            const Eigen::MatrixXcd M11 = M.topLeftCorner(r, r), M12 = M.topRightCorner(r, M.cols() - r),
+                                   M21 = M.bottomLeftCorner(M.rows() - r, r),
+                                   M22 = M.bottomRightCorner(M.rows() - r, M.cols() - r);
+            const Eigen::MatrixXcd Delta = diagonal.cast<std::complex<double>>().asDiagonal();
+            const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(r, r);
+            const Eigen::MatrixXcd upper = M22 + M21 * Delta * (I - M11 * Delta).inverse() * M12;
+            const Eigen::MatrixXcd expected = lti::freqResponse(direct, w);
+            EXPECT_LT((upper - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "at " << w;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace avcosim::robust_problem
