@@ -5,7 +5,11 @@ add_library(avcosim_adaptive_studies STATIC
   study_systems.cpp
   path_identification.cpp
   fir_response.cpp
-  identification_study.cpp)
+  identification_study.cpp
+  control_cases.cpp
+  control_loops.cpp
+  control_metrics.cpp
+  adaptive_study.cpp)
 target_link_libraries(avcosim_adaptive_studies PUBLIC avcosim_master avcosim_study_support avcosim_adaptive
                       avcosim_signal avcosim_plant_model avcosim_lti)
 target_compile_definitions(avcosim_adaptive_studies PRIVATE

@@ -1,0 +1,65 @@
+// The three controllers of the adaptive study with their disturbances (Annex C) and the
+// settings chosen for this plant, and one object that steps whichever core filter a case uses,
+// so that the FIR-model loop and the co-simulated unit run the same algorithm with the same options.
+#pragma once
+
+#include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/fxlms.hpp"
+#include "adaptive/rls_feedforward.hpp"
+#include "signal/multisine.hpp"
+#include "system/system_description.hpp"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace avcosim::master::adaptive_study {
+
+enum class ControllerKind { fxlms, feedbackFxlms, rls };
+
+struct ControlCase {
+    std::string key;    // "fxlms", "feedback_fxlms", "rls" (metrics.json keys)
+    std::string title;
+    ControllerKind kind;
+    signal::Multisine disturbance;  // force d on cart 1 (N)
+    std::size_t length = 0;         // taps of the control filter
+    double stepSize = 0.0;          // FxLMS kinds: normalised step mu
+    double initialInverseCovariance = 0.0;  // RLS: p0
+    double forgettingFactor = 1.0;          // RLS: lambda
+    bool compensateCoupling = false;        // RLS: remove F_hat u from the reference
+    double studyAttenuationDb = 0.0;        // the study's figure for this controller
+};
+
+// FxLMS: 24 harmonics of 5 Hz, unit amplitudes, random phases; feedback FxLMS and RLS: six sines
+// at 10, 15, 20, 30, 50, 60 Hz with Annex C2 and C3 amplitudes. Phases drawn from `seed`.
+std::vector<ControlCase> controlCases(std::uint64_t seed);
+
+// The path estimates a controller is given (FIR taps at 1600 Hz, h[0] first).
+struct PathEstimates {
+    std::vector<double> secondary;  // u -> am2
+    std::vector<double> coupling;   // u -> am1 (RLS with compensation only)
+};
+
+// The case's core filter, stepped with (reference, residual) each sample.
+class CoreController {
+public:
+    CoreController(const ControlCase& c, const PathEstimates& estimates);
+    // Returns u(n); the feedback kind ignores the reference.
+    double step(double reference, double error);
+    adaptive::FilterStatus status() const;
+    const std::string& message() const;
+
+private:
+    std::variant<adaptive::FxLms, adaptive::FeedbackFxLms, adaptive::RlsFeedforward> filter_;
+};
+
+// The controller unit of the case and its parameters (file parameters absolute).
+struct ControllerUnit {
+    std::string modelIdentifier;
+    std::vector<SsdParameter> parameters;
+    bool takesReference;  // has an input x
+};
+ControllerUnit controllerUnit(const ControlCase& c, const std::string& secondaryFile,
+                              const std::string& couplingFile, double enableTime);
+
+}  // namespace avcosim::master::adaptive_study
