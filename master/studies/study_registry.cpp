@@ -1,5 +1,6 @@
 #include "studies/study_registry.hpp"
 
+#include "studies/adaptive/adaptive_study.hpp"
 #include "studies/adaptive/identification_study.hpp"
 #include "studies/closed_loop_study.hpp"
 
@@ -13,6 +14,8 @@ const std::vector<StudyEntry>& studies() {
          runClosedLoopStudy},
         {"identification", "NLMS identification of the four paths of the adaptive-study plant, lengths 500/800/1000",
          adaptive_study::runIdentificationStudy},
+        {"adaptive", "FxLMS, feedback FxLMS and RLS with coupling compensation on the continuous plant and on FIR models",
+         adaptive_study::runAdaptiveStudy},
     };
     return all;
 }
