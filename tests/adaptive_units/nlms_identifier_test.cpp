@@ -1,0 +1,44 @@
+// NlmsIdentifier through its packed FMU: identifies a known FIR path fed back to it, writes the
+// estimate the core NLMS reaches on the same excitation, and reports the misalignment.
+#include "unit_harness.hpp"
+
+#include "adaptive/fir_file.hpp"
+#include "adaptive/misalignment.hpp"
+#include "adaptive/nlms.hpp"
+#include "adaptive/path_contribution.hpp"
+
+#include <gtest/gtest.h>
+
+namespace avcosim::adaptive_units_test {
+namespace {
+
+TEST(AdaptiveUnits, NlmsIdentifierWritesTheCoreEstimateOfAKnownPath) {
+    const std::vector<double> truth = ringingPath();
+    const int samples = 6000;
+    const auto estimateFile = std::filesystem::path(testing::TempDir()) / "adaptive_units_estimate.json";
+    std::filesystem::remove(estimateFile);
+    auto unit = instantiate("NlmsIdentifier",
+                            {{"length", "40"}, {"stepSize", "0.5"}, {"estimateFile", estimateFile.string()},
+                             {"trueResponseFile", writeFir("nlms_truth", truth).string()},
+                             {"writeTime", std::to_string(samples * kPeriod)}});
+    unit.exitInitializationMode();
+    adaptive::Nlms core({.length = 40, .stepSize = 0.5});
+    adaptive::PathContribution path(truth, "path");
+    for (int n = 0; n < samples; ++n) {
+        // The response at sample n comes from the excitation held before it (h[0] = 0 here).
+        const double excitation = getReal(unit, "excitation");
+        const double response = path.predicted();
+        setReal(unit, "response", response);
+        unit.doStep(n * kPeriod, kPeriod);
+        core.adapt(excitation, response);
+        path.record(excitation);
+    }
+    EXPECT_LT(getReal(unit, "misalignment"), -40.0);
+    const adaptive::FirModel written = adaptive::readFirFile(estimateFile);
+    ASSERT_EQ(written.taps.size(), 40u);
+    for (std::size_t k = 0; k < 40; ++k) EXPECT_NEAR(written.taps[k], core.weights()[k], 1e-13) << "tap " << k;
+    EXPECT_LT(adaptive::misalignmentDb(written.taps, truth), -40.0);
+}
+
+}  // namespace
+}  // namespace avcosim::adaptive_units_test
