@@ -197,6 +197,19 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
                         fixed(kClosedWindow.from, "%g") + "–" + fixed(kClosedWindow.to, "%g") +
                         " s of a 64 s run, the controller enabled at 32 s (Annex C: 200 frames of 512 samples, "
                         "control from frame 101).\n\n" + table);
+    report.addParagraph(
+        "Settings chosen for this plant: FxLMS 500 taps and feedback FxLMS 800 taps (Annex C lengths) with the step "
+        "normalised by the filtered-reference power, mu = 0.002 (the study's plain steps 2.5e-7 and 1.8e-7 belong to its "
+        "unit-norm FIR models; mu = 0.01 diverged in two of the loops); RLS 70 taps, lambda = 1 (Annex C3), p0 = 1 in the "
+        "modified filtered-reference form. FIR loop: the four paths and the controllers' secondary-path estimate are "
+        "the 800-tap NLMS estimates identified here by co-simulation (as the study's FIR models). Continuous plant: "
+        "the controllers get the same 800-tap secondary estimate, except feedback FxLMS, whose regenerated reference "
+        "goes unstable with it (the truncated tail closes a loop) and gets a 1600-tap estimate; RLS compensates the "
+        "coupling with a 1600-tap estimate. FxLMS takes am1 as measured (coupling included, uncompensated, as Annex C1). "
+        "Best fixed filter: least squares (autocorrelation method, ridge 1e-9) of the same length on the disturbance "
+        "part of the closed window, acting on the disturbance's image at am1 (feedback: on the disturbance at am2) "
+        "through the secondary path (FIR model, or the 6400-tap true response for the continuous plant), sensor noise "
+        "variance added on both sides; being an approximation with a tiny ridge it is not a strict bound.");
     for (const auto& f : failures) report.addParagraph("Failed: " + f);
     report.write();
 

@@ -42,8 +42,8 @@ std::vector<ControlCase> controlCases(std::uint64_t seed) {
     const std::vector<double> six{10, 15, 20, 30, 50, 60};
     // Normalised steps: the plain steps of Annex C (2.5e-7, 1.8e-7) belong to the study's unit-norm
     // FIR models; normalising by the filtered-reference power makes the step independent of the
-    // plant's scale. The values are the largest tried (0.003, 0.01, 0.03) that stay stable through
-    // the 27 Hz resonance on both the FIR models and the continuous plant.
+    // plant's scale. 0.01 diverged (feedback FxLMS on the FIR models, FxLMS on the continuous plant);
+    // 0.002, the value used, stays stable in all four loops.
     return {
         {"fxlms", "feedforward FxLMS (reference am1)", ControllerKind::fxlms, sines(ones, harmonics, seed), 500, 0.002,
          0.0, 1.0, false, 26.4},
