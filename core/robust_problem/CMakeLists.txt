@@ -6,9 +6,10 @@ add_library(avcosim_robust_problem STATIC
   cart_model.cpp
   generalized_plant.cpp
   real_parameter.cpp
-  real_parameter_lft.cpp
   uncertain_plant.cpp
   hinf_design.cpp
-  closed_loop_analysis.cpp)
+  analysis_grid.cpp
+  disturbance_loop.cpp
+  sampled_stability.cpp)
 target_include_directories(avcosim_robust_problem PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust_problem PUBLIC avcosim_lti avcosim_robust avcosim_plant_model)

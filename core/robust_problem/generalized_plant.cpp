@@ -13,13 +13,6 @@ lti::StateSpace gain(double k, const char* input, const char* output) {
     return lti::staticGain(Eigen::MatrixXd::Constant(1, 1, k), {input}, {output});
 }
 
-// bound * W: the weight scaled so that the perturbation it multiplies has norm <= 1.
-lti::StateSpace scaled(lti::StateSpace weight, double bound) {
-    weight.C *= bound;
-    weight.D *= bound;
-    return weight;
-}
-
 }  // namespace
 
 std::vector<std::string> generalizedPlantInputs(const GeneralizedPlantOptions& options) {
@@ -60,9 +53,9 @@ lti::StateSpace generalizedPlant(const plant::Structure& structure, const Genera
         carts.inputs[0] = "fsd";  // the force after the delay's multiplicative error
         blocks.push_back(nominalActuator("ua", "fs"));
         blocks.push_back(lti::sumblk("ua = u + wunc"));
-        blocks.push_back(scaled(actuatorUncertaintyWeight("u", "zunc"), kActuatorUncertaintyBound));
+        blocks.push_back(actuatorUncertaintyWeight("u", "zunc"));
         blocks.push_back(lti::sumblk("fsd = fs + wT"));
-        blocks.push_back(scaled(unmodelledDynamicsWeight("fs", "zT"), kDelayUncertaintyBound));
+        blocks.push_back(unmodelledDynamicsWeight("fs", "zT"));
     } else {
         blocks.push_back(nominalActuator("u", "fs"));
     }

@@ -19,9 +19,10 @@ enum class SensorNoise {
 struct GeneralizedPlantOptions {
     SensorNoise noise = SensorNoise::Independent;
     // Adds the channels of the two dynamic uncertainties as the first inputs and outputs:
-    // wT, wunc in and zT, zunc out, each to be closed by a perturbation of H-infinity norm <= 1:
-    //   force on the cart = fs + wT,       zT = 0.4 Wunmod fs          (1 + deltaT Wunmod)
-    //   fs = ActNom (u + wunc),            zunc = 0.35 Wunc u          ActNom (1 + Wunc unc)
+    // wT, wunc in and zT, zunc out, closed by wT = deltaT zT (|deltaT| <= 0.4) and
+    // wunc = unc zunc (|unc| <= 0.35), as Annex A writes them:
+    //   force on the cart = fs + wT,       zT = Wunmod fs          (1 + deltaT Wunmod)
+    //   fs = ActNom (u + wunc),            zunc = Wunc u           ActNom (1 + Wunc unc)
     // Without them (the nominal plant) the two weights have no effect and are left out.
     bool dynamicUncertaintyChannels = false;
 };

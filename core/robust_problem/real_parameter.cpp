@@ -1,8 +1,5 @@
 #include "robust_problem/real_parameter.hpp"
 
-#include <cmath>
-#include <stdexcept>
-
 namespace avcosim::robust_problem {
 
 namespace {
@@ -35,20 +32,6 @@ std::vector<RealParameter> independentSpringParameters(const plant::Structure& s
         parameters.push_back({"b" + std::to_string(i + 1), kDamping, kDampingLow, kDampingHigh,
                               [i](plant::Structure& s, double v) { s.springs.at(i).damping = v; }});
     return parameters;
-}
-
-plant::Structure applyParameters(plant::Structure structure, const std::vector<RealParameter>& parameters,
-                                 const std::vector<double>& deltas) {
-    if (deltas.size() != parameters.size())
-        throw std::invalid_argument("applyParameters: " + std::to_string(deltas.size()) + " deviations for " +
-                                    std::to_string(parameters.size()) + " parameters");
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-        if (!(std::abs(deltas[i]) <= 1.0 + 1e-12))
-            throw std::invalid_argument("applyParameters: deviation of " + parameters[i].name + " is " +
-                                        std::to_string(deltas[i]) + ", outside [-1, 1]");
-        parameters[i].apply(structure, parameters[i].at(deltas[i]));
-    }
-    return structure;
 }
 
 }  // namespace avcosim::robust_problem

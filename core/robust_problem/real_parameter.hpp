@@ -15,10 +15,6 @@ struct RealParameter {
     double nominal = 0.0;
     double lower = 0.0, upper = 0.0;  // the range; nominal is its centre
     std::function<void(plant::Structure&, double)> apply;
-
-    double halfRange() const { return 0.5 * (upper - lower); }
-    // The value at the normalised deviation delta in [-1, 1].
-    double at(double delta) const { return nominal + delta * halfRange(); }
 };
 
 // The study's two parameters (Annex A): k in [1.5, 2.5] for every spring, b in [0.008, 0.012] for
@@ -28,10 +24,5 @@ std::vector<RealParameter> studyParameters();
 // Each spring's stiffness and each damper's damping on its own (k1..kn, b1..bn, same ranges):
 // the structure the study ties to one k and one b.
 std::vector<RealParameter> independentSpringParameters(const plant::Structure& structure);
-
-// The structure with every parameter set to at(deltas[i]). Throws std::invalid_argument when the
-// counts differ or a delta lies outside [-1, 1] (beyond rounding).
-plant::Structure applyParameters(plant::Structure structure, const std::vector<RealParameter>& parameters,
-                                 const std::vector<double>& deltas);
 
 }  // namespace avcosim::robust_problem

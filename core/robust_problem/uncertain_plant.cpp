@@ -1,60 +1,60 @@
 #include "robust_problem/uncertain_plant.hpp"
 
-#include "lti/interconnect.hpp"
-#include "robust_problem/real_parameter_lft.hpp"
+#include "robust_problem/study_weights.hpp"
+
+#include <stdexcept>
 
 namespace avcosim::robust_problem {
 
-Eigen::Index UncertainPlant::uncertaintyChannels() const { return robust::structureSize(blocks); }
+namespace {
 
-UncertainPlant uncertainGeneralizedPlant(const plant::Structure& structure, const std::vector<RealParameter>& parameters,
-                                         SensorNoise noise) {
+// The generalized plant names its dynamic channels wT/zT and wunc/zunc; UncertainSystem expects
+// the element's channel names.
+void renameChannel(std::vector<std::string>& names, const std::string& from, const std::string& to) {
+    for (auto& name : names)
+        if (name == from) name = to;
+}
+
+}  // namespace
+
+robust::UncertainSystem uncertainGeneralizedPlant(const plant::Structure& structure,
+                                                  const std::vector<RealParameter>& parameters, SensorNoise noise) {
     const GeneralizedPlantOptions options{noise, true};
-    std::vector<std::string> names;
-    for (const auto& p : parameters) names.push_back(p.name);
-    const RealParameterLft pulled = pullOutRealParameters(
-        [&](const std::vector<double>& deltas) {
-            return generalizedPlant(applyParameters(structure, parameters, deltas), options);
+    std::vector<robust::ParameterRange> ranges;
+    for (const auto& p : parameters) ranges.push_back({p.name, p.nominal, p.lower, p.upper});
+    const robust::PulledOutParameters pulled = robust::pullOutParameters(
+        [&](const std::vector<double>& values) {
+            plant::Structure s = structure;
+            for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].apply(s, values[i]);
+            lti::StateSpace P = generalizedPlant(s, options);
+            renameChannel(P.inputs, "wT", robust::deltaInputName(kDelayElement, 1));
+            renameChannel(P.outputs, "zT", robust::deltaOutputName(kDelayElement, 1));
+            renameChannel(P.inputs, "wunc", robust::deltaInputName(kActuatorElement, 1));
+            renameChannel(P.outputs, "zunc", robust::deltaOutputName(kActuatorElement, 1));
+            return P;
         },
-        names);
-
-    UncertainPlant result;
-    result.lft = pulled.lft;
-    result.parameters = parameters;
-    for (const auto& p : pulled.parameters) {
-        result.blocks.push_back({robust::BlockKind::RepeatedReal, static_cast<int>(p.multiplicity)});
-        result.blockNames.push_back(p.name);
-    }
-    for (const char* name : {"deltaT", "unc"}) {
-        result.blocks.push_back({robust::BlockKind::ComplexFull, 1});
-        result.blockNames.push_back(name);
-    }
-    return result;
+        ranges);
+    std::vector<robust::UncertainElement> elements = pulled.parameters;
+    elements.push_back(robust::complexBlock(kDelayElement, 1, kDelayUncertaintyBound));
+    elements.push_back(robust::complexBlock(kActuatorElement, 1, kActuatorUncertaintyBound));
+    return robust::UncertainSystem(pulled.system, std::move(elements));
 }
 
-robust::BlockStructure complexified(const robust::BlockStructure& blocks) {
-    robust::BlockStructure result;
-    for (const auto& block : blocks) {
-        if (block.kind == robust::BlockKind::ComplexFull) {
-            result.push_back(block);
-            continue;
-        }
-        for (int i = 0; i < block.size; ++i) result.push_back({robust::BlockKind::ComplexFull, 1});
-    }
+robust::UncertainValues perturbationValues(const std::vector<RealParameter>& parameters,
+                                           const std::vector<double>& values, lti::StateSpace deltaT,
+                                           lti::StateSpace unc) {
+    if (values.size() != parameters.size())
+        throw std::invalid_argument("perturbationValues: " + std::to_string(values.size()) + " values for " +
+                                    std::to_string(parameters.size()) + " parameters");
+    robust::UncertainValues result;
+    for (std::size_t i = 0; i < parameters.size(); ++i) result[parameters[i].name] = values[i];
+    deltaT.inputs.clear();
+    deltaT.outputs.clear();
+    unc.inputs.clear();
+    unc.outputs.clear();
+    result[kDelayElement] = std::move(deltaT);
+    result[kActuatorElement] = std::move(unc);
     return result;
-}
-
-lti::StateSpace perturbedGeneralizedPlant(const plant::Structure& structure, const std::vector<RealParameter>& parameters,
-                                          const std::vector<double>& deltas, lti::StateSpace deltaT, lti::StateSpace unc,
-                                          SensorNoise noise) {
-    const GeneralizedPlantOptions withChannels{noise, true};
-    const lti::StateSpace P = generalizedPlant(applyParameters(structure, parameters, deltas), withChannels);
-    deltaT.inputs = {"zT"};
-    deltaT.outputs = {"wT"};
-    unc.inputs = {"zunc"};
-    unc.outputs = {"wunc"};
-    const GeneralizedPlantOptions plain{noise, false};
-    return lti::connect({P, deltaT, unc}, generalizedPlantInputs(plain), generalizedPlantOutputs(plain));
 }
 
 }  // namespace avcosim::robust_problem

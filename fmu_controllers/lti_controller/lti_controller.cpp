@@ -5,6 +5,11 @@
 // its outputs drive u1, u2 in order (unused outputs stay 0). Before enableTime the outputs are 0
 // and the controller state is held at 0: the controller starts from rest at the first
 // communication point at or after enableTime, where u = D y.
+//
+// Several FMUs are built from this file (see CMakeLists.txt: add_lti_controller_fmu); each states
+// its identity at compile time: AVCOSIM_CONTROLLER_ID (model name and identifier),
+// AVCOSIM_CONTROLLER_GUID, AVCOSIM_CONTROLLER_DESCRIPTION and AVCOSIM_CONTROLLER_FILE (the
+// default controllerFile, shipped in its resources).
 #include "avcosim/fmi/unit.hpp"
 #include "lti/held_input_stepper.hpp"
 #include "lti/state_space_json.hpp"
@@ -16,6 +21,8 @@
 
 namespace avcosim::units {
 namespace {
+
+const std::string kUnitName = AVCOSIM_CONTROLLER_ID;
 
 constexpr std::size_t kMaxInputs = 4;
 constexpr std::size_t kMaxOutputs = 2;
@@ -42,18 +49,18 @@ public:
     }
 
     void initialize(const fmi::Context& context, double startTime) override {
-        if (controllerFile_.empty()) throw fmi::UnitError("LtiController: parameter controllerFile is empty");
+        if (controllerFile_.empty()) throw fmi::UnitError(kUnitName + ": parameter controllerFile is empty");
         std::filesystem::path file(controllerFile_);
         if (file.is_relative()) file = std::filesystem::path(context.resourceDirectory()) / file;
         lti::StateSpace system;
         try {
             system = lti::readStateSpaceJson(file);
         } catch (const std::exception& e) {
-            throw fmi::UnitError("LtiController: controllerFile '" + controllerFile_ + "': " + e.what());
+            throw fmi::UnitError(kUnitName + ": controllerFile '" + controllerFile_ + "': " + e.what());
         }
         if (system.inputCount() > static_cast<Eigen::Index>(kMaxInputs) ||
             system.outputCount() > static_cast<Eigen::Index>(kMaxOutputs))
-            throw fmi::UnitError("LtiController: controllerFile '" + controllerFile_ + "' has " +
+            throw fmi::UnitError(kUnitName + ": controllerFile '" + controllerFile_ + "' has " +
                                  std::to_string(system.inputCount()) + " inputs and " +
                                  std::to_string(system.outputCount()) + " outputs; at most " +
                                  std::to_string(kMaxInputs) + " and " + std::to_string(kMaxOutputs) + " are supported");
@@ -79,7 +86,7 @@ public:
         try {
             stepper_->prepare(h);  // recomputes the exact map only when h changes
         } catch (const std::invalid_argument& e) {
-            throw fmi::UnitError(std::string("LtiController: ") + e.what());
+            throw fmi::UnitError(kUnitName + ": " + e.what());
         }
         if (enabled(t)) stepper_->advance(inputs());
         time_ = t + h;
@@ -97,7 +104,7 @@ public:
         in.doubles(x);
         in.value(time_);
         if (static_cast<Eigen::Index>(x.size()) != stepper_->system().states())
-            throw fmi::UnitError("LtiController: saved state has " + std::to_string(x.size()) +
+            throw fmi::UnitError(kUnitName + ": saved state has " + std::to_string(x.size()) +
                                  " controller states, the controller has " + std::to_string(nStates_));
         stepper_->setState(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
     }
@@ -111,7 +118,7 @@ private:
 
     std::array<double, kMaxInputs> y_{};
     std::array<double, kMaxOutputs> u_{};
-    std::string controllerFile_ = "example_gain.json";
+    std::string controllerFile_ = AVCOSIM_CONTROLLER_FILE;
     double enableTime_ = 0.0;
     int nStates_ = 0;
     std::optional<lti::HeldInputStepper> stepper_;
@@ -123,10 +130,10 @@ private:
 
 avcosim::fmi::UnitInfo avcosimUnitInfo() {
     avcosim::fmi::UnitInfo info;
-    info.modelName = "LtiController";
-    info.modelIdentifier = "LtiController";
-    info.guid = "{8c3e2f6a-41d7-4b9e-a2c5-7d10e3b94f21}";
-    info.description = "Linear state-space controller from a JSON resource, exact over each communication step";
+    info.modelName = AVCOSIM_CONTROLLER_ID;
+    info.modelIdentifier = AVCOSIM_CONTROLLER_ID;
+    info.guid = AVCOSIM_CONTROLLER_GUID;
+    info.description = AVCOSIM_CONTROLLER_DESCRIPTION;
     info.logCategories = {"logController"};
     info.units = {{.name = "s", .s = 1}};
     info.defaultExperiment = {.startTime = 0.0, .stopTime = 1.0, .stepSize = 1e-3};

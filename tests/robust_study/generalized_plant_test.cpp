@@ -114,64 +114,69 @@ TEST(GeneralizedPlant, UncertaintyChannelsCarryTheWeightsAndVanishAtZero) {
         const Eigen::MatrixXcd G = lti::freqResponse(U, w);
         const auto wunmod = at(unmodelledDynamicsWeight("a", "b"), w);
         const auto wunc = at(actuatorUncertaintyWeight("a", "b"), w);
-        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "u")) - kDelayUncertaintyBound * wunmod * at(act, w)), 1e-10);
-        EXPECT_LT(std::abs(G(row(U, "zunc"), column(U, "u")) - kActuatorUncertaintyBound * wunc), 1e-10);
-        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "wunc")) - kDelayUncertaintyBound * wunmod * at(act, w)), 1e-10);
+        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "u")) - wunmod * at(act, w)), 1e-10);
+        EXPECT_LT(std::abs(G(row(U, "zunc"), column(U, "u")) - wunc), 1e-10);
+        EXPECT_LT(std::abs(G(row(U, "zT"), column(U, "wunc")) - wunmod * at(act, w)), 1e-10);
         // The force error wT enters where fs does, after the actuator.
         EXPECT_LT(std::abs(G(row(U, "m2"), column(U, "wT")) * at(act, w) - G(row(U, "m2"), column(U, "u"))), 1e-10);
     }
 }
 
+std::vector<int> blockSizes(const robust::UncertainSystem& U) {
+    std::vector<int> sizes;
+    for (const auto& e : U.elements()) sizes.push_back(e.size);
+    return sizes;
+}
+
 TEST(UncertainPlant, PullsKAndBOutWithMultiplicityThree) {
-    const UncertainPlant U = uncertainGeneralizedPlant(robustStudyStructure(), studyParameters());
-    ASSERT_EQ(U.blocks.size(), 4u);
-    EXPECT_EQ(U.blockNames, (Strings{"k", "b", "deltaT", "unc"}));
+    const robust::UncertainSystem U = uncertainGeneralizedPlant(robustStudyStructure(), studyParameters());
+    ASSERT_EQ(U.elements().size(), 4u);
     // k multiplies the 3x3 stiffness pattern of rank 3 (four springs on three carts); b likewise.
-    EXPECT_EQ(U.blocks[0].size, 3);
-    EXPECT_EQ(U.blocks[0].kind, robust::BlockKind::RepeatedReal);
-    EXPECT_EQ(U.blocks[1].size, 3);
-    EXPECT_EQ(U.uncertaintyChannels(), 8);
-    EXPECT_EQ(U.lft.states(), 13);
-    EXPECT_EQ(complexified(U.blocks).size(), 8u);
+    EXPECT_EQ(blockSizes(U), (std::vector<int>{3, 3, 1, 1}));
+    EXPECT_EQ(U.elements()[0].name, "k");
+    EXPECT_EQ(U.elements()[0].kind, robust::UncertaintyKind::RealParameter);
+    EXPECT_EQ(U.elements()[2].name, kDelayElement);
+    EXPECT_EQ(U.elements()[2].bound, kDelayUncertaintyBound);
+    EXPECT_EQ(U.elements()[3].bound, kActuatorUncertaintyBound);
+    EXPECT_EQ(U.deltaChannels(), 8);
+    EXPECT_EQ(U.lft().states(), 13);
+    EXPECT_EQ(U.nominal().states(), 13);
 }
 
 TEST(UncertainPlant, IndependentSpringsAreEightScalarParameters) {
-    const auto parameters = independentSpringParameters(robustStudyStructure());
-    const UncertainPlant U = uncertainGeneralizedPlant(robustStudyStructure(), parameters);
-    ASSERT_EQ(U.blocks.size(), 10u);
-    for (int i = 0; i < 8; ++i) EXPECT_EQ(U.blocks[i].size, 1) << U.blockNames[i];
+    const robust::UncertainSystem U =
+        uncertainGeneralizedPlant(robustStudyStructure(), independentSpringParameters(robustStudyStructure()));
+    EXPECT_EQ(blockSizes(U), (std::vector<int>{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}));
+    EXPECT_EQ(U.elements()[7].name, "b4");
 }
 
-// Closing the real channels with delta_i I and the dynamic ones with constants must give the
-// plant built directly at those values.
-TEST(UncertainPlant, ClosingTheLftGivesThePerturbedPlant) {
-    const auto& s = robustStudyStructure();
-    for (const auto& parameters : {studyParameters(), independentSpringParameters(s)}) {
-        const UncertainPlant U = uncertainGeneralizedPlant(s, parameters);
-        std::vector<double> deltas;
-        for (std::size_t i = 0; i < parameters.size(); ++i) deltas.push_back(i % 2 ? -0.7 : 0.45 + 0.05 * i);
-        const double dT = -0.8, dUnc = 0.6;
-        Eigen::VectorXd diagonal(U.uncertaintyChannels());
-        Eigen::Index at = 0;
-        for (std::size_t b = 0; b < U.blocks.size(); ++b) {
-            const double value = b < parameters.size() ? deltas[b] : (U.blockNames[b] == "deltaT" ? dT : dUnc);
-            diagonal.segment(at, U.blocks[b].size).setConstant(value);
-            at += U.blocks[b].size;
-        }
-        const Eigen::Index r = U.uncertaintyChannels();
-        const lti::StateSpace direct = perturbedGeneralizedPlant(
-            s, parameters, deltas, lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dT)),
-            lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dUnc)));
+// The plant built directly: structure at the values, dynamic channels closed by static gains.
+lti::StateSpace builtDirectly(const std::vector<RealParameter>& parameters, const std::vector<double>& values,
+                              double deltaT, double unc) {
+    plant::Structure s = robustStudyStructure();
+    for (std::size_t i = 0; i < parameters.size(); ++i) parameters[i].apply(s, values[i]);
+    const GeneralizedPlantOptions channels{SensorNoise::Independent, true};
+    return lti::connect({generalizedPlant(s, channels),
+                         lti::staticGain(Eigen::MatrixXd::Constant(1, 1, deltaT), {"zT"}, {"wT"}),
+                         lti::staticGain(Eigen::MatrixXd::Constant(1, 1, unc), {"zunc"}, {"wunc"})},
+                        generalizedPlantInputs({}), generalizedPlantOutputs({}));
+}
+
+TEST(UncertainPlant, SubstitutionGivesThePlantBuiltAtThoseValues) {
+    for (const auto& parameters : {studyParameters(), independentSpringParameters(robustStudyStructure())}) {
+        const robust::UncertainSystem U = uncertainGeneralizedPlant(robustStudyStructure(), parameters);
+        std::vector<double> values;
+        for (std::size_t i = 0; i < parameters.size(); ++i)
+            values.push_back(i % 2 ? parameters[i].lower + 0.1 * (i + 1) * (parameters[i].upper - parameters[i].lower) / 9
+                                   : parameters[i].upper);
+        const double dT = -0.3, dUnc = 0.2;
+        const lti::StateSpace substituted =
+            U.substitute(perturbationValues(parameters, values, lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dT)),
+                                            lti::staticGain(Eigen::MatrixXd::Constant(1, 1, dUnc))));
+        const lti::StateSpace direct = builtDirectly(parameters, values, dT, dUnc);
         for (const double w : {0.3, 1.7, 3.1}) {
-            const Eigen::MatrixXcd M = lti::freqResponse(U.lft, w);
-            const Eigen::MatrixXcd M11 = M.topLeftCorner(r, r), M12 = M.topRightCorner(r, M.cols() - r),
-                                   M21 = M.bottomLeftCorner(M.rows() - r, r),
-                                   M22 = M.bottomRightCorner(M.rows() - r, M.cols() - r);
-            const Eigen::MatrixXcd Delta = diagonal.cast<std::complex<double>>().asDiagonal();
-            const Eigen::MatrixXcd I = Eigen::MatrixXcd::Identity(r, r);
-            const Eigen::MatrixXcd upper = M22 + M21 * Delta * (I - M11 * Delta).inverse() * M12;
             const Eigen::MatrixXcd expected = lti::freqResponse(direct, w);
-            EXPECT_LT((upper - expected).norm(), 1e-9 * (1.0 + expected.norm())) << "at " << w;
+            EXPECT_LT((lti::freqResponse(substituted, w) - expected).norm(), 1e-9 * (1.0 + expected.norm())) << w;
         }
     }
 }

@@ -1,0 +1,15 @@
+// The loop Annex A simulates and plots: coloured disturbance dist -> Wdist -> carts (study model)
+// with the nominal actuator, closed by a controller or left open; outputs xm2, am2, am3, fs.
+#pragma once
+
+#include "lti/state_space.hpp"
+#include "model/structure.hpp"
+
+#include <optional>
+
+namespace avcosim::robust_problem {
+
+// controller: am2, am3 -> u (namedForThePlant); none: the open loop (u = 0).
+lti::StateSpace disturbanceLoop(const plant::Structure& structure, const std::optional<lti::StateSpace>& controller);
+
+}  // namespace avcosim::robust_problem
