@@ -11,6 +11,12 @@ add_library(avcosim_robust STATIC
   mu_lower_bound.cpp
   mu_analysis.cpp
   uncertain_system.cpp
+  robust_margins.cpp
+  perturbation_realization.cpp
+  worst_case.cpp
+  magnitude_fit.cpp
+  dk_iteration.cpp
+  model_reduction.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)

@@ -76,6 +76,16 @@ void sb10ad_(const Int* job, const Int* n, const Int* m, const Int* np, const In
              const double* gtol, const double* actol, Int* iwork, const Int* liwork,
              double* dwork, const Int* ldwork, Logical* bwork, const Int* lbwork, Int* info);
 
+void ab09ad_(const char* dico, const char* job, const char* equil, const char* ordsel, const Int* n, const Int* m,
+             const Int* p, Int* nr, double* a, const Int* lda, double* b, const Int* ldb, double* c, const Int* ldc,
+             double* hsv, const double* tol, Int* iwork, double* dwork, const Int* ldwork, Int* iwarn, Int* info,
+             Length, Length, Length, Length);
+
+void ab09md_(const char* dico, const char* job, const char* equil, const char* ordsel, const Int* n, const Int* m,
+             const Int* p, Int* nr, const double* alpha, double* a, const Int* lda, double* b, const Int* ldb,
+             double* c, const Int* ldc, Int* ns, double* hsv, const double* tol, Int* iwork, double* dwork,
+             const Int* ldwork, Int* iwarn, Int* info, Length, Length, Length, Length);
+
 void ab13md_(const char* fact, const Int* n, std::complex<double>* z, const Int* ldz, const Int* m,
              const Int* nblock, const Int* itype, double* x, double* bound, double* d, double* g,
              Int* iwork, double* dwork, const Int* ldwork, std::complex<double>* zwork,

@@ -1,0 +1,175 @@
+#include "dk_iteration.hpp"
+
+#include "lti/interconnect.hpp"
+#include "lti/loop_closure.hpp"
+#include "magnitude_fit.hpp"
+#include "robust_margins.hpp"
+#include "stability.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace avcosim::robust {
+
+namespace {
+
+using Eigen::Index;
+using Clock = std::chrono::steady_clock;
+
+// Inverse of a biproper SISO system (its D is invertible).
+lti::StateSpace inverse(const lti::StateSpace& d) {
+    const double dInv = 1.0 / d.D(0, 0);
+    lti::StateSpace inv;
+    inv.A = d.A - d.B * dInv * d.C;
+    inv.B = d.B * dInv;
+    inv.C = -dInv * d.C;
+    inv.D = Eigen::MatrixXd::Constant(1, 1, dInv);
+    return inv;
+}
+
+// diag(scales..., I_rest) as one system.
+lti::StateSpace diagonalScaling(const std::vector<lti::StateSpace>& scales, Index rest) {
+    std::vector<lti::StateSpace> blocks = scales;
+    if (rest > 0) blocks.push_back(lti::staticGain(Eigen::MatrixXd::Identity(rest, rest)));
+    lti::StateSpace s = lti::append(blocks);
+    s.inputs.clear();
+    s.outputs.clear();
+    return s;
+}
+
+// What one K-step gives: the controller and its unscaled closed loop, analysed.
+struct Step {
+    lti::StateSpace controller;
+    double gamma = 0.0;
+    MuAnalysis complexMu;
+    double mixedMu = 0.0;
+    bool stable = false;
+};
+
+class DkSolver {
+public:
+    DkSolver(const UncertainSystem& plant, int nMeasurements, int nControls, const DkOptions& options)
+        : plant_(plant), ny_(nMeasurements), nu_(nControls), options_(options),
+          cover_(complexCover(plant.blockStructure())) {
+        if (options.frequencies.empty()) throw std::invalid_argument("dkIteration: no frequencies");
+        if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0))
+            throw std::invalid_argument("dkIteration: inconsistent options");
+    }
+
+    DkResult run() {
+        DkResult result;
+        auto started = Clock::now();
+        Step step = kStep(plant_.lft(), options_.hinf);
+        record(result, 0, step, {}, 0.0, started);
+        for (int iteration = 1; iteration <= options_.maxIterations; ++iteration) {
+            started = Clock::now();
+            std::vector<int> orders;
+            double fitError = 0.0;
+            const lti::StateSpace scaled = scaledPlant(step.complexMu, orders, fitError);
+            HinfOptions hinf = options_.hinf;
+            hinf.initialGamma = std::max(step.complexMu.peakUpper, hinf.minGamma * 10.0);
+            try {
+                step = kStep(scaled, hinf);
+            } catch (const std::exception& e) {
+                result.stopReason = std::string("K-step ") + std::to_string(iteration) + " failed: " + e.what();
+                return result;
+            }
+            const double previousBest = result.mu;
+            record(result, iteration, step, orders, fitError, started);
+            if (previousBest - result.mu < options_.relativeImprovement * previousBest) {
+                result.stopReason = "peak mu improved by less than the relative tolerance";
+                return result;
+            }
+        }
+        result.stopReason = "maximum number of iterations";
+        return result;
+    }
+
+private:
+    Step kStep(const lti::StateSpace& designPlant, const HinfOptions& hinf) const {
+        HinfResult design = hinfSynthesis(designPlant, ny_, nu_, hinf);
+        Step step;
+        step.gamma = design.gamma;
+        step.controller = std::move(design.controller);
+        const UncertainSystem closed = plant_.closeLoop(step.controller, ny_, nu_);
+        step.stable = spectralAbscissa(closed.lft().A) < 0.0;
+        if (!step.stable) throw std::runtime_error("the controller does not stabilise the unscaled plant");
+        step.complexMu = robustPerformance(closed, options_.frequencies, RealParameters::AsComplex, false);
+        if (options_.evaluateMixedMu)
+            step.mixedMu = robustPerformance(closed, options_.frequencies, RealParameters::AsReal, false).peakUpper;
+        return step;
+    }
+
+    // D-step: the upper bound's D of each uncertainty block relative to the performance block,
+    // fitted over the grid; the plant becomes diag(D, I) P diag(D^-1, I).
+    lti::StateSpace scaledPlant(const MuAnalysis& mu, std::vector<int>& orders, double& fitError) const {
+        const auto offsets = blockOffsets(cover_);
+        const Index performanceRow = structureSize(cover_);
+        std::vector<lti::StateSpace> left, right;
+        for (std::size_t b = 0; b < cover_.size(); ++b) {
+            std::vector<double> magnitudes;
+            for (const auto& point : mu.points) {
+                const double ratio = point.d(offsets[b]) / point.d(performanceRow);
+                if (!(ratio > 0.0) || !std::isfinite(ratio))
+                    throw std::runtime_error("dkIteration: the mu upper bound returned a non-positive D-scale");
+                magnitudes.push_back(ratio);
+            }
+            const MagnitudeFit fit = fitMagnitudeUpToOrder(options_.frequencies, magnitudes, options_.maxScalingOrder,
+                                                           options_.scalingFitTolerance);
+            orders.push_back(fit.order);
+            fitError = std::max(fitError, fit.maxLog10Error);
+            for (int i = 0; i < cover_[b].size; ++i) {
+                left.push_back(fit.system);
+                right.push_back(inverse(fit.system));
+            }
+        }
+        const lti::StateSpace& P = plant_.lft();
+        const Index d = plant_.deltaChannels();
+        lti::StateSpace scaled = lti::series(lti::series(diagonalScaling(right, P.inputCount() - d), P),
+                                             diagonalScaling(left, P.outputCount() - d));
+        scaled.inputs = P.inputs;
+        scaled.outputs = P.outputs;
+        return scaled;
+    }
+
+    void record(DkResult& result, int iteration, const Step& step, std::vector<int> orders, double fitError,
+                Clock::time_point started) const {
+        DkIterationLog entry;
+        entry.iteration = iteration;
+        entry.muPeak = step.complexMu.peakUpper;
+        entry.muPeakFrequency = step.complexMu.peakUpperFrequency;
+        entry.mixedMuPeak = step.mixedMu;
+        entry.gamma = step.gamma;
+        entry.controllerOrder = static_cast<int>(step.controller.states());
+        entry.scalingOrders = std::move(orders);
+        entry.scalingFitError = fitError;
+        entry.closedLoopStable = step.stable;
+        entry.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+        result.log.push_back(entry);
+        if (iteration == 0 || entry.muPeak < result.mu) {
+            result.controller = step.controller;
+            result.mu = entry.muPeak;
+            result.mixedMu = entry.mixedMuPeak;
+            result.bestIteration = iteration;
+        }
+        if (options_.evaluateMixedMu && (iteration == 0 || entry.mixedMuPeak < result.bestMixedMu)) {
+            result.bestMixedController = step.controller;
+            result.bestMixedMu = entry.mixedMuPeak;
+            result.bestMixedIteration = iteration;
+        }
+    }
+
+    const UncertainSystem& plant_;
+    int ny_, nu_;
+    const DkOptions& options_;
+    BlockStructure cover_;
+};
+
+}  // namespace
+
+DkResult dkIteration(const UncertainSystem& plant, int nMeasurements, int nControls, const DkOptions& options) {
+    return DkSolver(plant, nMeasurements, nControls, options).run();
+}
+
+}  // namespace avcosim::robust
