@@ -1,0 +1,66 @@
+#include "robust_designs.hpp"
+
+#include "robust/model_reduction.hpp"
+#include "robust_problem/generalized_plant.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace avcosim::master {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// When no reduced order keeps mu < 1: the smallest order within this factor of the full order's mu.
+constexpr double kFallbackMuRatio = 1.02;
+
+}  // namespace
+
+RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
+                                      const std::vector<double>& frequencies) {
+    using robust_problem::namedForThePlant;
+    RobustDesigns d;
+    d.hinf = robust_problem::designHinf(nominal);
+    d.controllers.push_back({"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds});
+
+    robust::DkOptions options;
+    options.frequencies = frequencies;
+    const auto dkStart = Clock::now();
+    try {
+        d.dk = robust::dkIteration(uncertain, robust_problem::kMeasurements, robust_problem::kControls, options);
+    } catch (const std::exception& e) {
+        d.dkFailure = e.what();
+    }
+    d.dkSeconds = secondsSince(dkStart);
+    if (d.dkFailure.empty()) {
+        d.controllers.push_back(
+            {"mu_complex", "complex mu (DK)", "MuController", namedForThePlant(d.dk.controller), d.dkSeconds});
+        d.controllers.push_back({"mu_mixed", "mixed mu (DK, lowest mixed mu)", "MixedMuController",
+                                 namedForThePlant(d.dk.bestMixedController), d.dkSeconds});
+    }
+    const lti::StateSpace& full = d.dkFailure.empty() ? d.dk.bestMixedController : d.hinf.synthesis.controller;
+    const std::string fullName = d.dkFailure.empty() ? "mixed mu" : "H-infinity (no DK controller)";
+
+    const auto reductionStart = Clock::now();
+    d.reduction = reductionCurve(uncertain, full, frequencies);
+    const double fullMu = d.reduction.points.front().muUpper;
+    if (d.reduction.smallestRobustOrder) {
+        d.reducedOrder = *d.reduction.smallestRobustOrder;
+        d.reducedChoice = "smallest order with mixed mu < 1";
+    } else {
+        d.reducedOrder = d.reduction.points.front().order;
+        for (const auto& p : d.reduction.points)
+            if (p.stable && p.muUpper <= kFallbackMuRatio * fullMu) d.reducedOrder = std::min(d.reducedOrder, p.order);
+        d.reducedChoice = "no order reaches mixed mu < 1 (the full order has " + std::to_string(fullMu) +
+                          "): smallest order within 2% of the full order's mu";
+    }
+    const lti::StateSpace reduced = robust::reduceOrder(full, d.reducedOrder);
+    d.controllers.push_back({"reduced", fullName + " reduced to order " + std::to_string(reduced.states()),
+                             "MixedMuReducedController", namedForThePlant(reduced), secondsSince(reductionStart)});
+    return d;
+}
+
+}  // namespace avcosim::master

@@ -1,0 +1,31 @@
+// The co-simulated loop of the robust study as an SSP system of packed units: coloured-noise
+// DisturbanceSource -> ThreeCartPlant (structure robust_study, parameters of a realisation) <->
+// a controller unit measuring am2, am3 and driving u.
+#pragma once
+
+#include "plant_realisation.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace avcosim::master {
+
+struct RobustLoopRun {
+    std::string controllerUnit;  // model identifier of the packed controller FMU
+    std::optional<std::filesystem::path> controllerFile;  // empty: the unit's default resource
+    bool controllerEnabled = true;  // false: open loop (enable time beyond the stop time)
+    PlantRealisation plant;
+    double stopTime = 100.0;
+    std::uint64_t seed = 1;  // of the disturbance's white noise
+};
+
+// Columns of the run's CSV the study reads.
+inline constexpr const char* kRobustX2 = "plant.x2";
+inline constexpr const char* kRobustForce = "plant.fs";
+inline constexpr const char* kRobustDisturbance = "disturbance.d";
+
+void writeRobustLoopSystem(const RobustLoopRun& run, const std::filesystem::path& ssdFile);
+
+}  // namespace avcosim::master

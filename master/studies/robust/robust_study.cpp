@@ -1,0 +1,275 @@
+#include "robust_study.hpp"
+
+#include "bode_comparison.hpp"
+#include "controller_robustness.hpp"
+#include "frequency_plot.hpp"
+#include "robust_designs.hpp"
+#include "robust_loop_system.hpp"
+
+#include "lti/state_space_json.hpp"
+#include "model/structure_loader.hpp"
+#include "recorder/csv_table.hpp"
+#include "robust_problem/analysis_grid.hpp"
+#include "robust_problem/generalized_plant.hpp"
+#include "robust_problem/uncertain_plant.hpp"
+#include "stepping/run_requests.hpp"
+#include "studies/closed_loop_comparison.hpp"
+#include "studies/study_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+namespace avcosim::master {
+
+namespace {
+
+constexpr double kStopTime = 100.0;
+constexpr double kStep = 0.01;
+// RMS from 10 s on: the colouring filter (time constant 4 s) starts at rest.
+constexpr double kWindowStart = 10.0;
+constexpr int kGridPoints = 100;
+
+std::string fixed(double v, const char* format = "%.4g") {
+    char text[32];
+    std::snprintf(text, sizeof text, format, v);
+    return text;
+}
+
+struct RmsPair {
+    double x2 = 0.0, fs = 0.0;
+};
+
+RmsPair cosimulate(const RobustLoopRun& run, const std::filesystem::path& folder, const std::string& csv) {
+    writeRobustLoopSystem(run, folder / (csv.substr(0, csv.size() - 4) + ".ssd"));
+    runSystemFile(folder / (csv.substr(0, csv.size() - 4) + ".ssd"),
+                  {{std::nullopt, kStopTime, kStep}, Algorithm::Jacobi, {}, folder / csv});
+    const CsvTable table = CsvTable::read(folder / csv);
+    return {windowedRms(table, kRobustX2, kWindowStart, kStopTime), windowedRms(table, kRobustForce, kWindowStart, kStopTime)};
+}
+
+nlohmann::ordered_json muFigures(const robust::MuAnalysis& mu) {
+    return {{"upper", mu.peakUpper}, {"upper_frequency", mu.peakUpperFrequency},
+            {"lower", mu.peakLower}, {"lower_frequency", mu.peakLowerFrequency}};
+}
+
+void writeDkLog(const robust::DkResult& dk, const std::filesystem::path& csv) {
+    std::ofstream out(csv);
+    out.precision(8);
+    out << "iteration,mu_complex,mu_frequency,mu_mixed,gamma,order,scaling_fit_error,stable,seconds\n";
+    for (const auto& step : dk.log)
+        out << step.iteration << ',' << step.muPeak << ',' << step.muPeakFrequency << ',' << step.mixedMuPeak << ','
+            << step.gamma << ',' << step.controllerOrder << ',' << step.scalingFitError << ','
+            << step.closedLoopStable << ',' << step.seconds << '\n';
+}
+
+void writeReductionCurve(const ReductionCurve& curve, const std::filesystem::path& csv) {
+    std::ofstream out(csv);
+    out.precision(8);
+    out << "order,mu_mixed_upper,stable\n";
+    for (const auto& p : curve.points) out << p.order << ',' << p.muUpper << ',' << p.stable << '\n';
+}
+
+}  // namespace
+
+void runRobustStudy(const std::filesystem::path& folder) {
+    StudyReport report(folder, "robust: H-infinity, mu-synthesis and order reduction on the three-cart structure (ch. 4)");
+    const plant::Structure structure = plant::loadStructure(AVCOSIM_PLANT_RESOURCES "/robust_study.urdf");
+    const lti::StateSpace P = robust_problem::generalizedPlant(structure);
+    lti::writeStateSpaceJson(P, folder / "generalized_plant.json");
+    const robust::UncertainSystem tied = robust_problem::uncertainGeneralizedPlant(structure, robust_problem::studyParameters());
+    const robust::UncertainSystem independent =
+        robust_problem::uncertainGeneralizedPlant(structure, robust_problem::independentSpringParameters(structure));
+    lti::writeStateSpaceJson(tied.lft(), folder / "uncertain_generalized_plant.json");
+    const std::vector<double> grid = robust_problem::analysisGrid(P, kGridPoints);
+
+    const RobustDesigns designs = designRobustControllers(P, tied, grid);
+    writeDkLog(designs.dk, folder / "dk_log.csv");
+    writeReductionCurve(designs.reduction, folder / "reduction_curve.csv");
+
+    nlohmann::ordered_json metrics;
+    const auto& h = designs.hinf.synthesis;
+    metrics["hinf"] = {{"gamma", h.gamma},
+                       {"gamma_infeasible_below", h.gammaLowerBound},
+                       {"closed_loop_hinf", h.closedLoopNormAb13dd},
+                       {"closed_loop_hinf_sweep", h.closedLoopNormSweep},
+                       {"peak_frequency", h.peakFrequency},
+                       {"sb10fd_calls", h.iterations}};
+    {
+        robust::HinfOptions regularised;
+        regularised.regularization = 1e-3;
+        const auto shared = robust_problem::designHinf(
+            robust_problem::generalizedPlant(structure, {robust_problem::SensorNoise::Shared, false}), regularised);
+        metrics["hinf_shared_noise"] = {{"gamma", shared.synthesis.gamma},
+                                        {"regularization", shared.synthesis.regularization},
+                                        {"order", shared.controller.states()}};
+    }
+    if (!designs.dkFailure.empty()) metrics["mu_complex"]["dk_failure"] = designs.dkFailure;
+    metrics["mu_complex"]["dk_seconds"] = designs.dkSeconds;
+    metrics["mu_complex"]["dk_iterations"] = designs.dk.log.size();
+    metrics["mu_complex"]["dk_stop_reason"] = designs.dk.stopReason;
+    metrics["mu_complex"]["dk_log"] = "dk_log.csv";
+    metrics["reduced"]["choice"] = designs.reducedChoice;
+    metrics["reduced"]["curve"] = "reduction_curve.csv";
+    if (designs.reduction.smallestRobustOrder) metrics["reduced"]["smallest_order_mu_below_1"] = *designs.reduction.smallestRobustOrder;
+    metrics["frequency_grid"] = {{"points", grid.size()}, {"from", grid.front()}, {"to", grid.back()}};
+
+    const std::size_t springs = structure.springs.size();
+    std::vector<std::string> realisationNotes;
+    std::string table =
+        "| design | gamma | order | mu RP mixed (upper / lower) | mu RP complex (upper) | RS mixed | RS 8 springs | "
+        "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / worst [N] | design time [s] |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& c : designs.controllers) {
+        lti::writeStateSpaceJson(c.controller, folder / (c.key + ".json"));
+        const ControllerRobustness r = analyseController(tied, independent, c.controller, grid);
+        writeMuCsv(r, folder / ("mu_" + c.key + ".csv"));
+        const WorstCaseRealisation worst = realiseWorstCase(r.worstCase, springs);
+        realisationNotes.push_back("- " + c.title + ": worst case at " + fixed(r.worstCase.frequency) +
+                                   " rad/s (predicted gain " + fixed(r.worstCase.predictedGain) + ", realised LFT gain " +
+                                   fixed(r.worstCase.realizedGain) + "); as plant parameters: " + worst.note);
+
+        // H-infinity runs as its own unit with its packed design; the others as LtiController
+        // reading the design this study just wrote.
+        const bool ownUnit = c.key == "hinf";
+        const RobustLoopRun run{ownUnit ? c.unitName : "LtiController",
+                                ownUnit ? std::nullopt : std::optional(folder / (c.key + ".json")), true, {}, kStopTime};
+        const RmsPair nominal = cosimulate(run, folder, c.key + "_nominal.csv");
+        RobustLoopRun worstRun = run;
+        worstRun.plant = worst.plant;
+        const RmsPair worstRms = cosimulate(worstRun, folder, c.key + "_worst.csv");
+
+        auto& m = metrics[c.key];
+        m["order"] = c.controller.states();
+        m["design_seconds"] = c.seconds;
+        m["controller"] = c.key + ".json";
+        m["unit"] = run.controllerUnit;
+        m["nominal_closed_loop_hinf"] = r.nominalPeak;
+        m["mu_upper"] = r.performanceMixed.peakUpper;
+        m["mu_lower"] = r.performanceMixed.peakLower;
+        m["robust_performance_mixed"] = muFigures(r.performanceMixed);
+        m["robust_performance_complex"] = muFigures(r.performanceComplex);
+        m["robust_stability_mixed"] = muFigures(r.stabilityMixed);
+        m["robust_stability_complex"] = muFigures(r.stabilityComplex);
+        m["robust_stability_independent_springs"] = muFigures(r.stabilityIndependentSprings);
+        m["mu_csv"] = "mu_" + c.key + ".csv";
+        m["sampled_stable"] = {{"tied_k_b", r.sampledTied.stable}, {"independent_springs", r.sampledIndependent.stable},
+                               {"samples", kSampledPlants},
+                               {"worst_spectral_abscissa_tied", r.sampledTied.worstSpectralAbscissa},
+                               {"worst_spectral_abscissa_independent", r.sampledIndependent.worstSpectralAbscissa}};
+        m["worst_case"] = {{"gain_upper_bound", r.worstCase.gainUpperBound},
+                           {"predicted_gain", r.worstCase.predictedGain},
+                           {"realized_gain", r.worstCase.realizedGain},
+                           {"frequency", r.worstCase.frequency},
+                           {"destabilizing", r.worstCase.destabilizing},
+                           {"plant_k", worst.plant.stiffness.front()},
+                           {"plant_b", worst.plant.damping.front()},
+                           {"plant_input_delay", worst.plant.inputDelay},
+                           {"plant_actuator_gain", worst.plant.actuatorGain},
+                           {"plant_actuator_pole", worst.plant.actuatorPole},
+                           {"multiplier_band_mismatch", worst.bandMismatch}};
+        m["rms"] = {{"x2_nominal", nominal.x2}, {"fs_nominal", nominal.fs}, {"x2_worst", worstRms.x2},
+                    {"fs_worst", worstRms.fs}, {"nominal_csv", c.key + "_nominal.csv"},
+                    {"worst_csv", c.key + "_worst.csv"}, {"window", {kWindowStart, kStopTime}}};
+        for (const auto& [what, value, csv] : {std::tuple{"x2_nominal", nominal.x2, c.key + "_nominal.csv"},
+                                               std::tuple{"fs_nominal", nominal.fs, c.key + "_nominal.csv"},
+                                               std::tuple{"x2_worst", worstRms.x2, c.key + "_worst.csv"},
+                                               std::tuple{"fs_worst", worstRms.fs, c.key + "_worst.csv"}})
+            report.addFigure({"rms_" + std::string(what) + "_" + c.key, value, std::string(what).starts_with("x2") ? "m" : "N",
+                              "RMS of " + std::string(what).substr(0, 2) + ", " + c.title + ", " +
+                                  (std::string(what).ends_with("nominal") ? "nominal plant" : "worst-case plant"),
+                              {csv}, kWindowStart, kStopTime});
+        table += "| " + c.title + " | " + (c.key == "hinf" ? fixed(h.gamma) : "–") + " | " +
+                 std::to_string(c.controller.states()) + " | " + fixed(r.performanceMixed.peakUpper) + " / " +
+                 fixed(r.performanceMixed.peakLower) + " | " + fixed(r.performanceComplex.peakUpper) + " | " +
+                 fixed(r.stabilityMixed.peakUpper) + " | " + fixed(r.stabilityIndependentSprings.peakUpper) + " | " +
+                 std::to_string(r.sampledTied.stable) + " / " + std::to_string(r.sampledIndependent.stable) + " of " +
+                 std::to_string(kSampledPlants) + " | " +
+                 (r.worstCase.destabilizing ? std::string("unbounded") : fixed(r.worstCase.predictedGain)) + " | " +
+                 fixed(nominal.x2) + " / " + fixed(worstRms.x2) + " | " + fixed(nominal.fs) + " / " + fixed(worstRms.fs) +
+                 " | " + fixed(c.seconds, "%.3g") + " |\n";
+    }
+    const RmsPair open = cosimulate({"LtiController", folder / "hinf.json", false, {}, kStopTime}, folder, "open_loop.csv");
+    metrics["open_loop"] = {{"x2", open.x2}, {"fs", open.fs}, {"csv", "open_loop.csv"}, {"window", {kWindowStart, kStopTime}}};
+    report.addFigure({"rms_x2_open", open.x2, "m", "RMS of x2, open loop, nominal plant", {"open_loop.csv"}, kWindowStart, kStopTime});
+    metrics["reduced"]["mu_upper"] = metrics["reduced"]["robust_performance_mixed"]["upper"];
+
+    report.addParagraph(
+        "Design problem (core/robust_problem, Annex A): carts m = 1, k = 2 in [1.5, 2.5], b = 0.01 in [0.008, 0.012] "
+        "for all four springs and dampers; actuator 1/(s/50+1) with Wunc = makeweight(0.4, 2, 1.5) = (1.5 s + " +
+        fixed(0.4 * 2.4398) + ")/(s + 2.4398), |unc| <= 0.35; force error Wunmod = 2.1 s/(s+40), |deltaT| <= 0.4; weights "
+        "Wu, WP, Wacc3, Wdist as Annex A; sensor noise 0.001 (am2) and 0.05 (am3) as two independent inputs. The design "
+        "model's accelerations leave out the direct force terms, as Annex A does; the plant unit keeps them. Nominal "
+        "generalized plant: " + std::to_string(P.states()) + " states (generalized_plant.json); with the uncertainty "
+        "channels " + std::to_string(tied.lft().states()) + " states (uncertain_generalized_plant.json), k and b each "
+        "pulled out with multiplicity 3. Frequency grid: " + std::to_string(grid.size()) + " points, 0.01-1000 rad/s "
+        "plus the carts' resonances.");
+    // A figure of a design that may be missing (no DK controller), as text.
+    const auto figure = [&](const char* key, const char* field, const char* sub = nullptr) -> std::string {
+        if (!metrics.contains(key) || !metrics[key].contains(field)) return "not designed";
+        const auto& v = sub ? metrics[key][field][sub] : metrics[key][field];
+        return fixed(v.get<double>());
+    };
+    report.addParagraph(
+        "Side by side with the study (ch. 4): H-infinity closed-loop peak 0.3461 (here gamma " + fixed(h.gamma) +
+        ", AB13DD " + fixed(h.closedLoopNormAb13dd) + " at " + fixed(h.peakFrequency) + " rad/s), 13 states (here " +
+        std::to_string(designs.hinf.controller.states()) + ": the study's 13 include the two states of Wunmod and Wunc, "
+        "which the nominal plant does not reach); the study's H-infinity 'controller gain of 6.23 at 1.95 rad/s' comes "
+        "from its robust performance report (here mu RP mixed " + figure("hinf", "robust_performance_mixed", "upper") + " at " +
+        figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
+        "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + " with " +
+        figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
+        " with " + figure("mu_mixed", "order") + "; this DK iteration fits complex D scales only and picks, among its iterations, the controller of lowest "
+        "mixed mu: it is not a D-G mixed synthesis, and MATLAB's dksyn uses other grids and fits); reduced order 8 "
+        "with 0.9796 (here order " + figure("reduced", "order") + " with " + figure("reduced", "mu_upper") + "; " +
+        designs.reducedChoice + ")." + (designs.dkFailure.empty() ? "" : " DK iteration failed: " + designs.dkFailure +
+        "; the study ran with H-infinity only and reduced that controller.") + " The study fed both noise weights "
+        "from one input; that plant has a rank-1 D21 and needs regularisation (1e-3): gamma " +
+        fixed(metrics["hinf_shared_noise"]["gamma"]) + ".");
+    report.addParagraph(
+        "Co-simulation: DisturbanceSource (unit white noise per step through Wdist = 0.25/(s+0.25), seed 1), "
+        "ThreeCartPlant (structure robust_study, exact ZOH map, no sensor noise, as the study's lsim), the controller "
+        "unit (H-infinity: HinfController.fmu with its packed design; the others: LtiController.fmu reading the JSON "
+        "written here), Jacobi, h = 0.01 s, 100 s; RMS over [10, 100] s. Jacobi adds one step (0.01 s) of delay around "
+        "the loop in every run. Worst case: core/robust's worst-case gain of the (k, b, deltaT, unc) closed loop and "
+        "its perturbation, realised as plant parameters:\n" + [&] {
+            std::string notes;
+            for (const auto& n : realisationNotes) notes += n + "\n";
+            return notes;
+        }());
+    report.addParagraph(table);
+    for (const auto& plot : writeBodeComparison(structure, designs.controllers, folder))
+        report.addParagraph(plot.find("not drawn") == std::string::npos ? "![" + plot + "](" + plot + ")" : "Plot " + plot);
+    const auto curveFailure = drawFrequencyPlot({folder / "reduction_curve.csv", folder / "reduction_curve.png",
+                                                 "robust performance (mixed mu upper bound) vs order of the reduced mixed-mu controller",
+                                                 "controller order", "mu", {{"mu_mixed_upper", "mixed mu"}}, false, false});
+    report.addParagraph(curveFailure ? "Plot reduction_curve.png: not drawn: " + *curveFailure : "![reduction_curve.png](reduction_curve.png)");
+    for (const auto& c : designs.controllers) {
+        const auto png = "mu_" + c.key + ".png";
+        const auto failure = drawFrequencyPlot({folder / ("mu_" + c.key + ".csv"), folder / png, "mu over frequency, " + c.title,
+                                                "frequency [rad/s]", "mu",
+                                                {{"rp_mixed_upper", "RP mixed upper"}, {"rp_mixed_lower", "RP mixed lower"},
+                                                 {"rp_complex_upper", "RP complex upper"}, {"rs_mixed_upper", "RS mixed upper"},
+                                                 {"rs_springs8_upper", "RS 8 springs upper"}}});
+        report.addParagraph(failure ? "Plot " + png + ": not drawn: " + *failure : "![" + png + "](" + png + ")");
+    }
+    for (const auto& [column, unit, label] : {std::tuple{kRobustX2, "x2 [m]", "x2"}, std::tuple{kRobustForce, "fs [N]", "fs"}})
+        for (const char* plantCase : {"nominal", "worst"}) {
+            TimePlot plot{std::string(label) + "_" + plantCase + ".png",
+                          std::string(label) + ", " + plantCase + " plant", unit, {}, 0.0, kStopTime};
+            if (std::string(plantCase) == "nominal") plot.series.push_back({"open_loop.csv", column, "open loop"});
+            for (const auto& c : designs.controllers)
+                plot.series.push_back({c.key + "_" + plantCase + ".csv", column, c.title});
+            report.addPlot(plot);
+        }
+    report.write();
+
+    // metrics.json: the report's traced figures plus the design and analysis figures by controller.
+    nlohmann::ordered_json merged;
+    std::ifstream(folder / "metrics.json") >> merged;
+    for (auto& [key, value] : metrics.items()) merged[key] = value;
+    std::ofstream(folder / "metrics.json") << merged.dump(2) << '\n';
+}
+
+}  // namespace avcosim::master
