@@ -3,6 +3,7 @@
 #include "studies/adaptive/adaptive_study.hpp"
 #include "studies/adaptive/identification_study.hpp"
 #include "studies/closed_loop_study.hpp"
+#include "studies/robust/robust_study.hpp"
 
 #include <stdexcept>
 
@@ -16,6 +17,8 @@ const std::vector<StudyEntry>& studies() {
          adaptive_study::runIdentificationStudy},
         {"adaptive", "FxLMS, feedback FxLMS and RLS with coupling compensation on the continuous plant and on FIR models",
          adaptive_study::runAdaptiveStudy},
+        {"robust", "H-infinity, complex and mixed mu, order reduction and worst case (ch. 4), co-simulated through the units",
+         runRobustStudy},
     };
     return all;
 }
