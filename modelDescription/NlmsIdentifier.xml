@@ -43,13 +43,10 @@
         <ScalarVariable name="seed" valueReference="8" description="seed of the excitation" causality="parameter" variability="fixed">
             <Integer start="1"/>
         </ScalarVariable>
-        <ScalarVariable name="estimateFile" valueReference="9" description="FIR file the estimate is written to at writeTime (.json or text; relative to the working directory; empty: not written)" causality="parameter" variability="fixed">
+        <ScalarVariable name="estimateFile" valueReference="9" description="FIR file the estimate is written to at the end of the run (.json or text; relative to the working directory; empty: not written)" causality="parameter" variability="fixed">
             <String start=""/>
         </ScalarVariable>
-        <ScalarVariable name="writeTime" valueReference="10" description="time at which the estimate is written (end of the run)" causality="parameter" variability="fixed">
-            <Real unit="s" start="18.75"/>
-        </ScalarVariable>
-        <ScalarVariable name="trueResponseFile" valueReference="11" description="FIR file of the true response, for the misalignment output (relative to resources/; empty: none)" causality="parameter" variability="fixed">
+        <ScalarVariable name="trueResponseFile" valueReference="10" description="FIR file of the true response, for the misalignment output (relative to resources/; empty: none)" causality="parameter" variability="fixed">
             <String start=""/>
         </ScalarVariable>
     </ModelVariables>

@@ -44,10 +44,8 @@ public:
                           .description = "seed of the excitation"});
         r.string(estimateFile_, {.name = "estimateFile", .causality = Causality::parameter,
                                  .variability = Variability::fixed,
-                                 .description = "FIR file the estimate is written to at writeTime (.json or text; "
-                                                "relative to the working directory; empty: not written)"});
-        r.real(writeTime_, {.name = "writeTime", .causality = Causality::parameter, .variability = Variability::fixed,
-                            .unit = "s", .description = "time at which the estimate is written (end of the run)"});
+                                 .description = "FIR file the estimate is written to at the end of the run "
+                                                "(.json or text; relative to the working directory; empty: not written)"});
         r.string(trueResponseFile_, {.name = "trueResponseFile", .causality = Causality::parameter,
                                      .variability = Variability::fixed,
                                      .description = "FIR file of the true response, for the misalignment output "
@@ -64,35 +62,33 @@ public:
             truth_ = loadPathParameter(context, trueResponseFile_, "trueResponseFile", "NlmsIdentifier");
         rng_.seed(unsigned(seed_));
         noise_ = std::normal_distribution<double>(0.0, excitationStd_);
-        written_ = false;
         error_ = misalignment_ = 0.0;
         excitation_ = noise_(rng_);
     }
 
-    void doStep(double t, double h) override {
+    void doStep(double, double h) override {
         requireSamplePeriod(h, "NlmsIdentifier");
         error_ = nlms_->adapt(excitation_, response_);
         if (nlms_->status() != adaptive::FilterStatus::running) excitation_ = error_ = 0.0;
         requireRunning(nlms_->status(), nlms_->message());
         if (!truth_.empty()) misalignment_ = adaptive::misalignmentDb(nlms_->weights(), truth_);
         excitation_ = noise_(rng_);
-        // The export layer has no end-of-run call, so the estimate is written once t + h reaches writeTime.
-        if (!written_ && !estimateFile_.empty() && reachedTime(t + h, h, writeTime_)) {
-            adaptive::writeFirFile(estimateFile_, {{nlms_->weights().begin(), nlms_->weights().end()},
-                                                   adaptive::studySampleRate});
-            written_ = true;
-        }
+    }
+
+    // The estimate after the last step, however long the run was.
+    void terminate() override {
+        if (estimateFile_.empty() || !nlms_) return;
+        adaptive::writeFirFile(estimateFile_, {{nlms_->weights().begin(), nlms_->weights().end()},
+                                               adaptive::studySampleRate});
     }
 
     void saveState(StateWriter& out) const override {
         saveFilter(out, *nlms_);
         saveRandom(out, rng_, noise_);
-        out.value(written_);
     }
     void loadState(StateReader& in) override {
         loadFilter(in, *nlms_);
         loadRandom(in, rng_, noise_);
-        in.value(written_);
     }
 
 private:
@@ -101,14 +97,12 @@ private:
     double stepSize_ = 0.6, regularisation_ = 1e-6, excitationStd_ = 1.0;
     int seed_ = 1;
     std::string estimateFile_;
-    double writeTime_ = 30000 / adaptive::studySampleRate;  // the 30 000 samples of Annex B
     std::string trueResponseFile_;
 
     std::optional<adaptive::Nlms> nlms_;
     std::vector<double> truth_;
     std::mt19937 rng_;
     std::normal_distribution<double> noise_;
-    bool written_ = false;
 };
 
 }  // namespace avcosim::controllers

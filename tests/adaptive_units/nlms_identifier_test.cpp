@@ -1,5 +1,5 @@
 // NlmsIdentifier through its packed FMU: identifies a known FIR path fed back to it, writes the
-// estimate the core NLMS reaches on the same excitation, and reports the misalignment.
+// estimate the core NLMS reaches on the same excitation when the run ends, and reports the misalignment.
 #include "unit_harness.hpp"
 
 #include "adaptive/fir_file.hpp"
@@ -19,8 +19,7 @@ TEST(AdaptiveUnits, NlmsIdentifierWritesTheCoreEstimateOfAKnownPath) {
     std::filesystem::remove(estimateFile);
     auto unit = instantiate("NlmsIdentifier",
                             {{"length", "40"}, {"stepSize", "0.5"}, {"estimateFile", estimateFile.string()},
-                             {"trueResponseFile", writeFir("nlms_truth", truth).string()},
-                             {"writeTime", std::to_string(samples * kPeriod)}});
+                             {"trueResponseFile", writeFir("nlms_truth", truth).string()}});
     unit.exitInitializationMode();
     adaptive::Nlms core({.length = 40, .stepSize = 0.5});
     adaptive::PathContribution path(truth, "path");
@@ -34,6 +33,9 @@ TEST(AdaptiveUnits, NlmsIdentifierWritesTheCoreEstimateOfAKnownPath) {
         path.record(excitation);
     }
     EXPECT_LT(getReal(unit, "misalignment"), -40.0);
+    // Written at the end of the run, not before.
+    EXPECT_FALSE(std::filesystem::exists(estimateFile));
+    unit.terminate();
     const adaptive::FirModel written = adaptive::readFirFile(estimateFile);
     ASSERT_EQ(written.taps.size(), 40u);
     for (std::size_t k = 0; k < 40; ++k) EXPECT_NEAR(written.taps[k], core.weights()[k], 1e-13) << "tap " << k;

@@ -27,8 +27,7 @@ IdentifiedPath identifyPath(const std::filesystem::path& folder, const PlantPath
         {"stepSize", real, exactText(settings.stepSize)},
         {"excitationStd", real, exactText(settings.excitationStd)},
         {"seed", SsdType::Integer, std::to_string(settings.seed)},
-        {"estimateFile", SsdType::String, (folder / result.estimateFile).string()},
-        {"writeTime", real, exactText(stopTime)}};
+        {"estimateFile", SsdType::String, (folder / result.estimateFile).string()}};
     if (!trueFile.empty()) parameters.push_back({"trueResponseFile", SsdType::String, (folder / trueFile).string()});
     system.components.push_back({"identifier",
                                  packedFmu("NlmsIdentifier").string(),
