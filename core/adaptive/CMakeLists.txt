@@ -1,4 +1,5 @@
-# Adaptive filters of the adaptive study (NLMS, FxLMS, feedback FxLMS, RLS), free of FMI.
+# Adaptive filters of the adaptive study (NLMS, FxLMS and its transform-domain modified form,
+# feedback FxLMS, RLS), free of FMI.
 add_library(avcosim_adaptive STATIC
   tapped_delay_line.cpp
   divergence_guard.cpp
@@ -9,6 +10,8 @@ add_library(avcosim_adaptive STATIC
   nlms.cpp
   fxlms.cpp
   feedback_fxlms.cpp
+  sliding_dft.cpp
+  transform_domain_fxlms.cpp
   rls.cpp
   rls_feedforward.cpp
   misalignment.cpp
