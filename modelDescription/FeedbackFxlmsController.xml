@@ -46,6 +46,12 @@
         <ScalarVariable name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed">
             <Real unit="s" start="0"/>
         </ScalarVariable>
+        <ScalarVariable name="transformDomain" valueReference="10" description="true: modified filtered-x LMS on the sliding DFT of the reference, step normalised per bin (stepSize in (0, 2), regularisation a fraction of the mean bin power)" causality="parameter" variability="fixed">
+            <Boolean start="false"/>
+        </ScalarVariable>
+        <ScalarVariable name="powerWindow" valueReference="11" description="transform-domain form: time constant of the per-bin power estimates, in samples" causality="parameter" variability="fixed">
+            <Real start="1600"/>
+        </ScalarVariable>
     </ModelVariables>
     <ModelStructure>
         <Outputs>

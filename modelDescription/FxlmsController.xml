@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FxlmsController" guid="{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20402}" description="Feedforward filtered-reference LMS controller with leakage, at 1600 Hz" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FxlmsController" guid="{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20402}" description="Feedforward filtered-reference LMS controller with leakage (plain or transform-domain modified form), at 1600 Hz" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
     <CoSimulation modelIdentifier="FxlmsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
     <UnitDefinitions>
         <Unit name="s">
@@ -45,6 +45,15 @@
         </ScalarVariable>
         <ScalarVariable name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed">
             <Real unit="s" start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="transformDomain" valueReference="10" description="true: modified filtered-x LMS on the sliding DFT of the reference, step normalised per bin (stepSize in (0, 2), regularisation a fraction of the mean bin power)" causality="parameter" variability="fixed">
+            <Boolean start="false"/>
+        </ScalarVariable>
+        <ScalarVariable name="powerWindow" valueReference="11" description="transform-domain form: time constant of the per-bin power estimates, in samples" causality="parameter" variability="fixed">
+            <Real start="1600"/>
+        </ScalarVariable>
+        <ScalarVariable name="couplingPathFile" valueReference="12" description="transform-domain form: FIR file of the feedback-coupling estimate u -&gt; x, removed from the reference (empty: none)" causality="parameter" variability="fixed">
+            <String start=""/>
         </ScalarVariable>
     </ModelVariables>
     <ModelStructure>

@@ -1,5 +1,6 @@
 #include "adaptive_common/filter_state.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace avcosim::controllers {
@@ -52,6 +53,17 @@ void loadRegressors(StateReader& in, adaptive::FilteredReference& r) {
     loadLine(in, r.secondaryPathLine());
 }
 
+void saveTransform(StateWriter& out, const adaptive::SlidingDft& transform) {
+    saveLine(out, transform.samples());
+    saveWeights(out, transform.features());
+}
+
+void loadTransform(StateReader& in, adaptive::SlidingDft& transform) {
+    loadLine(in, transform.samples());
+    const auto features = transform.mutableFeatures();
+    loadWeights(in, features.size(), [&](const std::vector<double>& f) { std::copy(f.begin(), f.end(), features.begin()); });
+}
+
 }  // namespace
 
 void saveFilter(StateWriter& out, const adaptive::Nlms& filter) {
@@ -83,6 +95,34 @@ void loadFilter(StateReader& in, adaptive::FeedbackFxLms& filter) {
     loadFilter(in, filter.fxlms());
     loadLine(in, filter.controlPath().controlHistory());
 }
+
+void saveFilter(StateWriter& out, const adaptive::TransformDomainFxLms& filter) {
+    saveWeights(out, filter.weights());
+    saveWeights(out, filter.binPowers());
+    out.value(filter.powerWeightSum());
+    saveTransform(out, filter.referenceTransform());
+    saveTransform(out, filter.filteredTransform());
+    saveLine(out, filter.secondaryPathFilter().delayLine());
+    saveLine(out, filter.controlPath().controlHistory());
+    if (const auto* coupling = filter.coupling()) saveLine(out, coupling->couplingPath().controlHistory());
+}
+
+void loadFilter(StateReader& in, adaptive::TransformDomainFxLms& filter) {
+    loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.weightVector() = w; });
+    loadWeights(in, filter.binPowers().size(), [&](const std::vector<double>& p) { filter.binPowers() = p; });
+    in.value(filter.powerWeightSum());
+    loadTransform(in, filter.referenceTransform());
+    loadTransform(in, filter.filteredTransform());
+    loadLine(in, filter.secondaryPathFilter().delayLine());
+    loadLine(in, filter.controlPath().controlHistory());
+    if (auto* coupling = filter.coupling()) loadLine(in, coupling->couplingPath().controlHistory());
+}
+
+void saveFilter(StateWriter& out, const adaptive::FeedbackTransformDomainFxLms& filter) {
+    saveFilter(out, filter.filter());
+}
+
+void loadFilter(StateReader& in, adaptive::FeedbackTransformDomainFxLms& filter) { loadFilter(in, filter.filter()); }
 
 void saveFilter(StateWriter& out, const adaptive::RlsFeedforward& filter) {
     const auto& root = filter.rls().covarianceRoot();

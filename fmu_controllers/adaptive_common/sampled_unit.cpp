@@ -37,10 +37,45 @@ void FxlmsParameters::declare(Registry& r) {
                                  .description = "FIR file of the secondary-path estimate u -> e (relative to "
                                                 "resources/ or absolute)"});
     declareEnableTime(r, enableTime);
+    r.boolean(transformDomain, {.name = "transformDomain", .causality = Causality::parameter,
+                                .variability = Variability::fixed,
+                                .description = "true: modified filtered-x LMS on the sliding DFT of the reference, "
+                                               "step normalised per bin (stepSize in (0, 2), regularisation a "
+                                               "fraction of the mean bin power)"});
+    r.real(powerWindow, {.name = "powerWindow", .causality = Causality::parameter,
+                         .variability = Variability::fixed,
+                         .description = "transform-domain form: time constant of the per-bin power estimates, "
+                                        "in samples"});
+}
+
+void FxlmsParameters::declareCouplingPath(Registry& r) {
+    r.string(couplingPathFile, {.name = "couplingPathFile", .causality = Causality::parameter,
+                                .variability = Variability::fixed,
+                                .description = "transform-domain form: FIR file of the feedback-coupling estimate "
+                                               "u -> x, removed from the reference (empty: none)"});
+}
+
+namespace {
+void requireLength(int length, const std::string& unitName) {
+    if (length < 1) throw UnitError(unitName + ": length must be at least 1, not " + std::to_string(length));
+}
+}  // namespace
+
+adaptive::TransformDomainFxLmsOptions FxlmsParameters::transformDomainOptions(const std::string& unitName) const {
+    requireLength(length, unitName);
+    return {.length = std::size_t(length), .stepSize = stepSize, .leakage = leakage, .powerWindow = powerWindow,
+            .regularisation = regularisation};
+}
+
+std::vector<double> FxlmsParameters::couplingPath(const Context& context, const std::string& unitName) const {
+    if (couplingPathFile.empty()) return {};
+    if (!transformDomain)
+        throw UnitError(unitName + ": couplingPathFile is used by the transform-domain form only (transformDomain)");
+    return loadPathParameter(context, couplingPathFile, "couplingPathFile", unitName);
 }
 
 adaptive::FxLmsOptions FxlmsParameters::options(const std::string& unitName) const {
-    if (length < 1) throw UnitError(unitName + ": length must be at least 1, not " + std::to_string(length));
+    requireLength(length, unitName);
     return {.length = std::size_t(length), .stepSize = stepSize, .leakage = leakage, .normalised = normalised,
             .regularisation = regularisation};
 }

@@ -5,6 +5,7 @@
 
 #include "adaptive/divergence_guard.hpp"
 #include "adaptive/fxlms.hpp"
+#include "adaptive/transform_domain_fxlms.hpp"
 #include "avcosim/fmi/unit.hpp"
 
 #include <string>
@@ -32,10 +33,22 @@ struct FxlmsParameters {
     double regularisation = 1e-6;
     std::string secondaryPathFile;
     double enableTime = 0.0;
+    // The transform-domain modified form (TransformDomainFxLms): stepSize is then its mu in
+    // (0, 2) and regularisation its floor as a fraction of the mean bin power.
+    bool transformDomain = false;
+    double powerWindow = 1600.0;
+    std::string couplingPathFile;  // transform-domain form only; empty: reference as measured
 
     void declare(fmi::Registry& registry);
+    // Units with a reference input only.
+    void declareCouplingPath(fmi::Registry& registry);
     // Throws fmi::UnitError for a bad length; FxLmsOptions checks the rest.
     adaptive::FxLmsOptions options(const std::string& unitName) const;
+    // Throws fmi::UnitError for a bad length; TransformDomainFxLmsOptions checks the rest.
+    adaptive::TransformDomainFxLmsOptions transformDomainOptions(const std::string& unitName) const;
+    // The estimate named by couplingPathFile, empty when none is named. Throws fmi::UnitError
+    // when one is named for the plain form, which does not compensate the coupling.
+    std::vector<double> couplingPath(const fmi::Context& context, const std::string& unitName) const;
     // The estimate named by secondaryPathFile (see loadPathParameter).
     std::vector<double> secondaryPath(const fmi::Context& context, const std::string& unitName) const;
 };

@@ -1,7 +1,10 @@
 // FeedbackFxlmsController: feedback FxLMS in internal-model form (Annex C2). Only the residual e
 // is measured; the reference is regenerated as e minus the predicted effect of the controls
 // already sent (secondary-path estimate from an FIR file). Open loop (u = 0) until enableTime.
+// With transformDomain the filter is FeedbackTransformDomainFxLms, which takes the residual in
+// while open so that it starts with full transform windows.
 #include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/feedback_transform_domain_fxlms.hpp"
 #include "adaptive_common/filter_state.hpp"
 #include "adaptive_common/sampled_unit.hpp"
 #include "avcosim/fmi/unit.hpp"
@@ -24,26 +27,42 @@ public:
     }
 
     void initialize(const Context& context, double) override {
-        filter_.emplace(parameters_.options(kName), parameters_.secondaryPath(context, kName));
+        filter_.reset();
+        transformDomain_.reset();
+        if (parameters_.transformDomain)
+            transformDomain_.emplace(parameters_.transformDomainOptions(kName), parameters_.secondaryPath(context, kName));
+        else
+            filter_.emplace(parameters_.options(kName), parameters_.secondaryPath(context, kName));
         control_ = reference_ = 0.0;
     }
 
     void doStep(double t, double h) override {
         requireSamplePeriod(h, kName);
-        if (!reachedTime(t, h, parameters_.enableTime)) return;
-        control_ = filter_->step(error_);
-        reference_ = filter_->regeneratedReference();
-        requireRunning(filter_->status(), filter_->message());
+        const bool enabled = reachedTime(t, h, parameters_.enableTime);
+        if (transformDomain_) {
+            if (!enabled) {
+                transformDomain_->observe(error_);
+                return;
+            }
+            control_ = transformDomain_->step(error_);
+            reference_ = transformDomain_->regeneratedReference();
+            requireRunning(transformDomain_->status(), transformDomain_->message());
+        } else if (enabled) {
+            control_ = filter_->step(error_);
+            reference_ = filter_->regeneratedReference();
+            requireRunning(filter_->status(), filter_->message());
+        }
     }
 
-    void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
-    void loadState(StateReader& in) override { loadFilter(in, *filter_); }
+    void saveState(StateWriter& out) const override { saveEngaged(out, filter_, transformDomain_); }
+    void loadState(StateReader& in) override { loadEngaged(in, filter_, transformDomain_); }
 
 private:
     static constexpr const char* kName = "FeedbackFxlmsController";
     double error_ = 0.0, control_ = 0.0, reference_ = 0.0;
     FxlmsParameters parameters_{.length = 800, .stepSize = 1.8e-7};  // Annex C2
-    std::optional<adaptive::FeedbackFxLms> filter_;
+    std::optional<adaptive::FeedbackFxLms> filter_;                             // plain form
+    std::optional<adaptive::FeedbackTransformDomainFxLms> transformDomain_;  // or this one
 };
 
 }  // namespace avcosim::controllers

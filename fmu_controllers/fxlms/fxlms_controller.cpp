@@ -1,7 +1,10 @@
 // FxlmsController: feedforward filtered-reference LMS (Annex C1): reference x and residual e in,
 // control u out, the secondary-path estimate read from an FIR file. Open loop (u = 0) until
-// enableTime, as the study closes the loop halfway through the run.
+// enableTime, as the study closes the loop halfway through the run. With transformDomain the
+// filter is TransformDomainFxLms, which takes the reference in while open so that it starts with
+// full transform windows, and may remove a feedback coupling from the reference.
 #include "adaptive/fxlms.hpp"
+#include "adaptive/transform_domain_fxlms.hpp"
 #include "adaptive/unit_support.hpp"
 #include "adaptive_common/filter_state.hpp"
 #include "adaptive_common/sampled_unit.hpp"
@@ -21,36 +24,54 @@ public:
         r.real(control_, {.name = "u", .causality = Causality::output,
                           .description = "control command (computed at each step from x and e)"});
         parameters_.declare(r);
+        parameters_.declareCouplingPath(r);
     }
 
     void initialize(const Context& context, double) override {
-        fxlms_.emplace(parameters_.options(kName), parameters_.secondaryPath(context, kName));
+        fxlms_.reset();
+        transformDomain_.reset();
+        const auto coupling = parameters_.couplingPath(context, kName);
+        if (parameters_.transformDomain)
+            transformDomain_.emplace(parameters_.transformDomainOptions(kName), parameters_.secondaryPath(context, kName),
+                                     coupling);
+        else
+            fxlms_.emplace(parameters_.options(kName), parameters_.secondaryPath(context, kName));
         control_ = 0.0;
     }
 
     void doStep(double t, double h) override {
         requireSamplePeriod(h, kName);
         // The inputs belong to t; the control computed from them is held over [t, t + h].
-        if (!reachedTime(t, h, parameters_.enableTime)) return;
-        control_ = fxlms_->step(reference_, error_);
-        requireRunning(fxlms_->status(), fxlms_->message());
+        const bool enabled = reachedTime(t, h, parameters_.enableTime);
+        if (transformDomain_) {
+            if (!enabled) {
+                transformDomain_->observe(reference_);
+                return;
+            }
+            control_ = transformDomain_->step(reference_, error_);
+            requireRunning(transformDomain_->status(), transformDomain_->message());
+        } else if (enabled) {
+            control_ = fxlms_->step(reference_, error_);
+            requireRunning(fxlms_->status(), fxlms_->message());
+        }
     }
 
-    void saveState(StateWriter& out) const override { saveFilter(out, *fxlms_); }
-    void loadState(StateReader& in) override { loadFilter(in, *fxlms_); }
+    void saveState(StateWriter& out) const override { saveEngaged(out, fxlms_, transformDomain_); }
+    void loadState(StateReader& in) override { loadEngaged(in, fxlms_, transformDomain_); }
 
 private:
     static constexpr const char* kName = "FxlmsController";
     double reference_ = 0.0, error_ = 0.0, control_ = 0.0;
     FxlmsParameters parameters_;
-    std::optional<adaptive::FxLms> fxlms_;
+    std::optional<adaptive::FxLms> fxlms_;                             // plain form
+    std::optional<adaptive::TransformDomainFxLms> transformDomain_;  // or this one
 };
 
 }  // namespace avcosim::controllers
 
 avcosim::fmi::UnitInfo avcosimUnitInfo() {
     return avcosim::controllers::adaptiveUnitInfo("FxlmsController", "{3f6a2c51-7d0e-4b8a-9c13-a1d5e0b20402}",
-                                                  "Feedforward filtered-reference LMS controller with leakage, at 1600 Hz",
+                                                  "Feedforward filtered-reference LMS controller with leakage (plain or transform-domain modified form), at 1600 Hz",
                                                   60.0);
 }
 
