@@ -1,0 +1,48 @@
+// Robust stability of the H-infinity design (the design this study has until a mu controller is
+// available) checked against sampled plants: with k and b tied as the study ties them, every
+// sample is stable, as the mu lower bound below 1 allows; with the four springs and dampers
+// independent the lower bound certifies a destabilising perturbation, and samples find them.
+#include "robust/robust_margins.hpp"
+#include "robust_problem/analysis_grid.hpp"
+#include "robust_problem/generalized_plant.hpp"
+#include "robust_problem/hinf_design.hpp"
+#include "robust_problem/sampled_stability.hpp"
+#include "robust_problem/uncertain_plant.hpp"
+#include "study_structure.hpp"
+
+#include <gtest/gtest.h>
+
+namespace avcosim::robust_problem {
+namespace {
+
+using testing::robustStudyStructure;
+
+const lti::StateSpace& hinfController() {
+    static const lti::StateSpace K = designHinf(generalizedPlant(robustStudyStructure())).synthesis.controller;
+    return K;
+}
+
+robust::UncertainSystem closedLoop(const std::vector<RealParameter>& parameters) {
+    return uncertainGeneralizedPlant(robustStudyStructure(), parameters).closeLoop(hinfController(), kMeasurements, kControls);
+}
+
+TEST(SampledRobustness, EveryOneOfAThousandTiedPlantsIsStable) {
+    const SampledStability s = sampledStability(closedLoop(studyParameters()), 7, 1000);
+    EXPECT_EQ(s.samples, 1000);
+    EXPECT_EQ(s.stable, 1000);
+    EXPECT_LT(s.worstSpectralAbscissa, 0.0);
+}
+
+TEST(SampledRobustness, IndependentSpringsAreNotRobustlyStableAndSamplesShowIt) {
+    const robust::UncertainSystem loop = closedLoop(independentSpringParameters(robustStudyStructure()));
+    const auto grid = analysisGrid(loop.nominal(), 60);
+    const robust::MuAnalysis mu = robust::robustStability(loop, grid);
+    EXPECT_LE(mu.peakLower, mu.peakUpper * (1 + 1e-9));
+    ASSERT_GT(mu.peakLower, 1.0) << "a destabilising perturbation inside the set is certified";
+    const SampledStability s = sampledStability(loop, 7, 1000);
+    EXPECT_LT(s.stable, 1000);
+    EXPECT_GT(s.worstSpectralAbscissa, 0.0);
+}
+
+}  // namespace
+}  // namespace avcosim::robust_problem
