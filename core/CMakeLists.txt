@@ -1,6 +1,3 @@
-# Numerics with no FMI in them, one library per area.
-foreach(area lti signal robust adaptive)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+# Numerics with no FMI in them, one library per area (lti, signal, robust, adaptive, and the
+# design problems built on them); targets link by name, so the order of the folders does not matter.
+add_child_subdirectories()

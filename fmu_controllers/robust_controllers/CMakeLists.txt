@@ -1,12 +1,6 @@
 # The robust study's controllers as units: each design is computed at build time by
 # avcosim-robust-design and packed as the default resource of its own LtiController-based FMU.
 
-# The study's design problem lives in core/robust_problem; core/CMakeLists.txt does not list it
-# (it needs the plant model of fmu_plant), so it is added here, before the designs that use it.
-if(NOT TARGET avcosim_robust_problem)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/core/robust_problem ${CMAKE_BINARY_DIR}/core/robust_problem)
-endif()
-
 add_executable(avcosim-robust-design design_tool.cpp)
 target_link_libraries(avcosim-robust-design PRIVATE avcosim_robust_problem CLI11::CLI11)
 
