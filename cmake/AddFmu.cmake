@@ -27,6 +27,12 @@
 #                           forbidden states, bad arguments, NaN inputs, reset, FMU state, leaks),
 #                           with CONFORMANCE_START applied before initialization.
 # (tests/schema validates every checked-in modelDescription/*.xml against the FMI 2.0 XSD.)
+#
+# avcosim_pack_fmu(<id> LIBRARY <target> MODEL_DESCRIPTION <file> DIRECTORY <dir>
+#                  [RESOURCES <files...>] [DEPENDS <targets...>])
+#   target <id>_fmu packing <dir>/<id>.fmu from any shared library target (also one that does not
+#   use the export layer, as the foreign test FMUs do): modelDescription.xml,
+#   binaries/linux64/<id>.so, resources/ (zip, as FMI 2.0 §2.3 lays it out).
 set(AVCOSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus CACHE INTERNAL "where packed FMUs go")
 add_custom_target(fmus ALL)
 add_custom_target(update_model_descriptions)
@@ -74,29 +80,49 @@ function(add_fmu id)
       DEPENDS ${id}_describe VERBATIM)
   endif()
 
+  avcosim_pack_fmu(${id} LIBRARY ${id} MODEL_DESCRIPTION ${description} DIRECTORY ${AVCOSIM_FMU_DIR}
+                   RESOURCES ${F_RESOURCES} DEPENDS ${F_RESOURCE_DEPENDS})
+  add_dependencies(fmus ${id}_fmu)
+
+  add_test(NAME ${id}.model_description COMMAND ${id}_describe --check ${F_MODEL_DESCRIPTION})
+  # The conformance executable is defined in tests/conformance; add_test resolves it at generation.
+  add_test(NAME ${id}.conformance COMMAND conformance ${AVCOSIM_FMU_DIR}/${id}.fmu ${F_CONFORMANCE_START})
+endfunction()
+
+function(avcosim_pack_fmu id)
+  cmake_parse_arguments(P "" "LIBRARY;MODEL_DESCRIPTION;DIRECTORY" "RESOURCES;DEPENDS" ${ARGN})
+  foreach(required LIBRARY MODEL_DESCRIPTION DIRECTORY)
+    if(NOT P_${required})
+      message(FATAL_ERROR "avcosim_pack_fmu(${id}): ${required} is required")
+    endif()
+  endforeach()
   set(stage ${CMAKE_BINARY_DIR}/fmu_stage/${id})
-  set(fmu ${AVCOSIM_FMU_DIR}/${id}.fmu)
+  set(fmu ${P_DIRECTORY}/${id}.fmu)
   set(copy_resources "")
-  foreach(r ${F_RESOURCES})
+  foreach(r ${P_RESOURCES})
     list(APPEND copy_resources COMMAND ${CMAKE_COMMAND} -E copy ${r} ${stage}/resources/)
   endforeach()
   add_custom_command(
     OUTPUT ${fmu}
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/linux64 ${stage}/resources ${AVCOSIM_FMU_DIR}
-    COMMAND ${CMAKE_COMMAND} -E copy ${description} ${stage}/modelDescription.xml
-    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${id}> ${stage}/binaries/linux64/${id}.so
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/linux64 ${stage}/resources ${P_DIRECTORY}
+    COMMAND ${CMAKE_COMMAND} -E copy ${P_MODEL_DESCRIPTION} ${stage}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${P_LIBRARY}> ${stage}/binaries/linux64/${id}.so
     ${copy_resources}
     COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
             modelDescription.xml binaries resources
-    DEPENDS ${id} ${description} ${F_RESOURCES} ${F_RESOURCE_DEPENDS}
+    DEPENDS ${P_LIBRARY} ${P_MODEL_DESCRIPTION} ${P_RESOURCES} ${P_DEPENDS}
     COMMENT "Packing ${id}.fmu"
     VERBATIM)
   add_custom_target(${id}_fmu DEPENDS ${fmu})
-  add_dependencies(fmus ${id}_fmu)
-
-  add_test(NAME ${id}.model_description COMMAND ${id}_describe --check ${F_MODEL_DESCRIPTION})
-  # The conformance executable is defined in tests/conformance; add_test resolves it at generation.
-  add_test(NAME ${id}.conformance COMMAND conformance ${fmu} ${F_CONFORMANCE_START})
 endfunction()
+
+# The avcosim executable runs the units packed in the build tree (its studies find them there):
+# building it builds them. Deferred to the end of the top-level folder, when both targets exist.
+function(avcosim_master_needs_fmus)
+  if(TARGET avcosim)
+    add_dependencies(avcosim fmus)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL avcosim_master_needs_fmus)

@@ -23,13 +23,13 @@ SsdParameter parseStartValue(const std::string& text) {
 void printSummary(const RunSummary& summary) {
     for (const auto& note : summary.notes) std::cerr << "avcosim: note: " << note << '\n';
     std::cout << "wrote " << summary.rows << " rows of " << summary.columns.size() << " variables to "
-              << summary.output.string() << '\n';
+              << summary.output.string() << " (coupling notes in " << summary.notesFile.string() << ")\n";
 }
 
 // What `simulate` and `run` share: the file, the grid, what to record and where.
 struct RunArguments {
     std::string file;
-    std::optional<double> stop, step, start;
+    std::optional<double> stop, step, start, tolerance;
     std::vector<std::string> recorded;
     std::string output;
 
@@ -38,12 +38,15 @@ struct RunArguments {
         command.add_option("--stop-time", stop, "stop time in s (default: DefaultExperiment)");
         command.add_option("--step", step, "communication step in s");
         command.add_option("--start-time", start, "start time in s (default: DefaultExperiment or 0)");
+        command.add_option("--tolerance", tolerance, "relative tolerance handed to every unit (fmi2SetupExperiment)")
+            ->check(CLI::PositiveNumber);
         command.add_option("--record", recorded, recordHelp);
         command.add_option("--output", output, "CSV file (default: <file name>.csv)");
     }
     RunRequest request(Algorithm algorithm) const {
         const std::filesystem::path path(file);
-        return {{start, stop, step}, algorithm, recorded, output.empty() ? path.stem().string() + ".csv" : output};
+        return {{start, stop, step}, algorithm, recorded, output.empty() ? path.stem().string() + ".csv" : output,
+                tolerance};
     }
 };
 

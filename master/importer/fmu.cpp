@@ -17,13 +17,15 @@ std::filesystem::path makePrivateDirectory() {
     return pattern;
 }
 
+// `required`: the standard requires every function of the interface, but FMUs in use leave out
+// some whose capability flag is false; those stay null and Instance refuses to call them.
 template <class F>
-void resolve(void* library, const char* name, F*& function, std::string& missing) {
+void resolve(void* library, const char* name, F*& function, std::string& missing, bool required = true) {
     function = reinterpret_cast<F*>(dlsym(library, name));
-    if (function == nullptr) missing += std::string(missing.empty() ? "" : ", ") + name;
+    if (function == nullptr && required) missing += std::string(missing.empty() ? "" : ", ") + name;
 }
 
-void resolveAll(void* library, Fmi2Functions& f, const std::string& where) {
+void resolveAll(void* library, const ModelDescription& md, Fmi2Functions& f, const std::string& where) {
     std::string missing;
     resolve(library, "fmi2GetTypesPlatform", f.getTypesPlatform, missing);
     resolve(library, "fmi2GetVersion", f.getVersion, missing);
@@ -43,17 +45,19 @@ void resolveAll(void* library, Fmi2Functions& f, const std::string& where) {
     resolve(library, "fmi2SetInteger", f.setInteger, missing);
     resolve(library, "fmi2SetBoolean", f.setBoolean, missing);
     resolve(library, "fmi2SetString", f.setString, missing);
-    resolve(library, "fmi2GetFMUstate", f.getFMUstate, missing);
-    resolve(library, "fmi2SetFMUstate", f.setFMUstate, missing);
-    resolve(library, "fmi2FreeFMUstate", f.freeFMUstate, missing);
-    resolve(library, "fmi2SerializedFMUstateSize", f.serializedFMUstateSize, missing);
-    resolve(library, "fmi2SerializeFMUstate", f.serializeFMUstate, missing);
-    resolve(library, "fmi2DeSerializeFMUstate", f.deSerializeFMUstate, missing);
-    resolve(library, "fmi2GetDirectionalDerivative", f.getDirectionalDerivative, missing);
-    resolve(library, "fmi2SetRealInputDerivatives", f.setRealInputDerivatives, missing);
-    resolve(library, "fmi2GetRealOutputDerivatives", f.getRealOutputDerivatives, missing);
+    resolve(library, "fmi2GetFMUstate", f.getFMUstate, missing, md.canGetAndSetFMUstate);
+    resolve(library, "fmi2SetFMUstate", f.setFMUstate, missing, md.canGetAndSetFMUstate);
+    resolve(library, "fmi2FreeFMUstate", f.freeFMUstate, missing, md.canGetAndSetFMUstate);
+    resolve(library, "fmi2SerializedFMUstateSize", f.serializedFMUstateSize, missing, md.canSerializeFMUstate);
+    resolve(library, "fmi2SerializeFMUstate", f.serializeFMUstate, missing, md.canSerializeFMUstate);
+    resolve(library, "fmi2DeSerializeFMUstate", f.deSerializeFMUstate, missing, md.canSerializeFMUstate);
+    resolve(library, "fmi2GetDirectionalDerivative", f.getDirectionalDerivative, missing,
+            md.providesDirectionalDerivative);
+    resolve(library, "fmi2SetRealInputDerivatives", f.setRealInputDerivatives, missing, md.canInterpolateInputs);
+    resolve(library, "fmi2GetRealOutputDerivatives", f.getRealOutputDerivatives, missing,
+            md.maxOutputDerivativeOrder > 0);
     resolve(library, "fmi2DoStep", f.doStep, missing);
-    resolve(library, "fmi2CancelStep", f.cancelStep, missing);
+    resolve(library, "fmi2CancelStep", f.cancelStep, missing, md.canRunAsynchronuously);
     resolve(library, "fmi2GetStatus", f.getStatus, missing);
     resolve(library, "fmi2GetRealStatus", f.getRealStatus, missing);
     resolve(library, "fmi2GetIntegerStatus", f.getIntegerStatus, missing);
@@ -98,7 +102,7 @@ std::shared_ptr<Fmu> Fmu::load(const std::filesystem::path& fmuFile) {
         throw ImportError(fmuFile.string() + ": no binaries/linux64/" + fmu->description_.modelIdentifier + ".so");
     fmu->library_ = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (fmu->library_ == nullptr) throw ImportError(fmuFile.string() + ": dlopen failed: " + dlerror());
-    resolveAll(fmu->library_, fmu->functions_, fmuFile.string() + " (" + library.filename().string() + ")");
+    resolveAll(fmu->library_, fmu->description_, fmu->functions_, fmuFile.string() + " (" + library.filename().string() + ")");
     return fmu;
 }
 

@@ -11,7 +11,9 @@
 
 namespace avcosim::importer {
 
-// The FMI 2.0 Co-Simulation functions of one shared library.
+// The FMI 2.0 Co-Simulation functions of one shared library. Those behind a capability flag the
+// description sets false (FMU state, serialisation, directional and input/output derivatives,
+// cancelStep) are null when the library leaves them out.
 struct Fmi2Functions {
     fmi2GetTypesPlatformTYPE* getTypesPlatform = nullptr;
     fmi2GetVersionTYPE* getVersion = nullptr;
@@ -52,7 +54,7 @@ struct Fmi2Functions {
 class Fmu {
 public:
     // Throws ImportError: unreadable or unsafe archive, bad description, missing library, or
-    // the list of fmi2* functions the library lacks.
+    // the list of required fmi2* functions the library lacks.
     static std::shared_ptr<Fmu> load(const std::filesystem::path& fmuFile);
     ~Fmu();
     Fmu(const Fmu&) = delete;
@@ -61,6 +63,9 @@ public:
     const ModelDescription& description() const { return description_; }
     const std::string& resourceUri() const { return resourceUri_; }  // "file:///.../resources/"
     const std::filesystem::path& directory() const { return directory_; }
+    // The unpacked resources/ folder (which may be absent from the archive): its files live as
+    // long as this Fmu.
+    std::filesystem::path resourceDirectory() const { return directory_ / "resources"; }
     const Fmi2Functions& functions() const { return functions_; }
     const std::filesystem::path& file() const { return file_; }
 

@@ -1,6 +1,8 @@
 #include "instance.hpp"
 
+#include <cctype>
 #include <cerrno>
+#include <cstdlib>
 #include <charconv>
 #include <cstdarg>
 #include <cstdio>
@@ -61,12 +63,28 @@ T parseNumber(const std::string& text, const std::string& name) {
     return value;
 }
 
+// An enumeration value by item name ("down") or by number ("2").
+int enumerationValue(const ModelDescription& md, const ModelVariable& v, const std::string& text) {
+    const SimpleType* type = md.findType(v.declaredType);
+    std::string names;
+    for (const auto& item : type != nullptr ? type->items : std::vector<EnumerationItem>{}) {
+        if (item.name == text) return item.value;
+        names += (names.empty() ? "" : ", ") + item.name;
+    }
+    if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text.front())) || text.front() == '-'))
+        throw ImportError("value '" + text + "' for enumeration '" + v.name + "' is not one of its items (" + names +
+                          ") nor a number");
+    return parseNumber<int>(text, v.name);
+}
+
 }  // namespace
 
 Instance::Instance(std::shared_ptr<Fmu> fmu, std::string instanceName, bool debugLogging)
     : fmu_(std::move(fmu)), sink_(std::make_unique<LogSink>()) {
     sink_->instanceName = std::move(instanceName);
-    sink_->callbacks = {collectLog, nullptr, nullptr, nullptr, sink_.get()};
+    // Memory callbacks are mandatory in FMI 2.0: FMUs that do not declare
+    // canNotUseMemoryManagementFunctions allocate through them (and may refuse to instantiate without).
+    sink_->callbacks = {collectLog, std::calloc, std::free, nullptr, sink_.get()};
     const ModelDescription& md = fmu_->description();
     time_ = md.startTime.value_or(0.0);
     component_ = fmu_->functions().instantiate(sink_->instanceName.c_str(), fmi2CoSimulation, md.guid.c_str(),
@@ -202,9 +220,13 @@ void Instance::setStart(const std::string& name, const std::string& valueText) {
         setReal(vr, x);
         break;
     }
-    case VarType::Integer:
-    case VarType::Enumeration: {
+    case VarType::Integer: {
         const int x[] = {parseNumber<int>(valueText, name)};
+        setInteger(vr, x);
+        break;
+    }
+    case VarType::Enumeration: {
+        const int x[] = {enumerationValue(fmu_->description(), v, valueText)};
         setInteger(vr, x);
         break;
     }
@@ -235,27 +257,45 @@ void Instance::reset() {
     time_ = fmu_->description().startTime.value_or(0.0);
 }
 
+template <class F>
+F* Instance::provided(F* function, const char* functionName, const char* capability) const {
+    if (function == nullptr)
+        throw ImportError("instance '" + name() + "' (" + fmu_->description().modelIdentifier +
+                          "): the FMU does not export " + functionName + " (its " + capability + " is false)");
+    return function;
+}
+
 fmi2FMUstate Instance::getState() {
     fmi2FMUstate state = nullptr;
-    check(fmu_->functions().getFMUstate(component_, &state), "fmi2GetFMUstate");
+    const auto get = provided(fmu_->functions().getFMUstate, "fmi2GetFMUstate", "canGetAndSetFMUstate");
+    check(get(component_, &state), "fmi2GetFMUstate");
     return state;
 }
-void Instance::setState(fmi2FMUstate state) { check(fmu_->functions().setFMUstate(component_, state), "fmi2SetFMUstate"); }
+void Instance::setState(fmi2FMUstate state) {
+    const auto set = provided(fmu_->functions().setFMUstate, "fmi2SetFMUstate", "canGetAndSetFMUstate");
+    check(set(component_, state), "fmi2SetFMUstate");
+}
 void Instance::freeState(fmi2FMUstate& state) {
-    check(fmu_->functions().freeFMUstate(component_, &state), "fmi2FreeFMUstate");
+    const auto release = provided(fmu_->functions().freeFMUstate, "fmi2FreeFMUstate", "canGetAndSetFMUstate");
+    check(release(component_, &state), "fmi2FreeFMUstate");
 }
 
 std::vector<char> Instance::serializeState(fmi2FMUstate state) {
     std::size_t size = 0;
-    check(fmu_->functions().serializedFMUstateSize(component_, state, &size), "fmi2SerializedFMUstateSize");
+    const auto sizeOf =
+        provided(fmu_->functions().serializedFMUstateSize, "fmi2SerializedFMUstateSize", "canSerializeFMUstate");
+    check(sizeOf(component_, state, &size), "fmi2SerializedFMUstateSize");
     std::vector<char> bytes(size);
-    check(fmu_->functions().serializeFMUstate(component_, state, bytes.data(), bytes.size()), "fmi2SerializeFMUstate");
+    const auto serialize = provided(fmu_->functions().serializeFMUstate, "fmi2SerializeFMUstate", "canSerializeFMUstate");
+    check(serialize(component_, state, bytes.data(), bytes.size()), "fmi2SerializeFMUstate");
     return bytes;
 }
 
 fmi2FMUstate Instance::deserializeState(std::span<const char> bytes) {
     fmi2FMUstate state = nullptr;
-    check(fmu_->functions().deSerializeFMUstate(component_, bytes.data(), bytes.size(), &state), "fmi2DeSerializeFMUstate");
+    const auto deserialize =
+        provided(fmu_->functions().deSerializeFMUstate, "fmi2DeSerializeFMUstate", "canSerializeFMUstate");
+    check(deserialize(component_, bytes.data(), bytes.size(), &state), "fmi2DeSerializeFMUstate");
     return state;
 }
 

@@ -65,6 +65,9 @@ public:
 
 private:
     void check(fmi2Status status, const char* function);
+    // The function, or ImportError when the FMU leaves it out (allowed where `capability` is false).
+    template <class F>
+    F* provided(F* function, const char* functionName, const char* capability) const;
     std::vector<int>& booleanBuffer(std::size_t n);
 
     std::shared_ptr<Fmu> fmu_;

@@ -4,6 +4,19 @@
 
 namespace avcosim::master {
 
+namespace {
+
+// RFC 4180: structured FMI names such as a[1,2] carry commas; such a field goes in quotes, with
+// quotes doubled.
+std::string headerField(const std::string& name) {
+    if (name.find_first_of(",\"\n\r") == std::string::npos) return name;
+    std::string quoted = "\"";
+    for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + '"';
+}
+
+}  // namespace
+
 CsvRecorder::CsvRecorder(const std::filesystem::path& file, const std::vector<std::string>& columnNames)
     : path_(file), columns_(columnNames.size()) {
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
@@ -12,7 +25,7 @@ CsvRecorder::CsvRecorder(const std::filesystem::path& file, const std::vector<st
     std::fputs("time", file_);
     for (const auto& name : columnNames) {
         std::fputc(',', file_);
-        std::fputs(name.c_str(), file_);
+        std::fputs(headerField(name).c_str(), file_);
     }
     std::fputc('\n', file_);
 }

@@ -1,4 +1,5 @@
-// Writes one CSV row per communication point: header "time,<names>", values as %.17g so that
+// Writes one CSV row per communication point: header "time,<names>" (a name holding a comma or a
+// quote in double quotes, RFC 4180), values as %.17g so that
 // every double reads back bit for bit. Rows go through a stdio buffer; the file is flushed by
 // flush() and on destruction, so an error mid-run keeps every row written before it.
 #pragma once

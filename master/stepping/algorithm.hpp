@@ -8,6 +8,10 @@
 // inputs come from outputs already advanced to the next point when their source stepped
 // earlier in the same round. Where the graph has a cycle, the cycle is broken at a documented
 // place (see StepOrder) and only the connections into that unit keep the one-step delay.
+//
+// Neither iterates within a communication point. A cycle closed through direct feedthrough (an
+// algebraic loop, see algebraic_loops.hpp) is therefore never solved: Gauss-Seidel delays it by
+// one step at the broken connection, Jacobi at every connection. The run's notes say which.
 #pragma once
 
 #include <string>

@@ -1,8 +1,10 @@
 #include "stepping/co_simulation.hpp"
 
+#include "stepping/algebraic_loops.hpp"
 #include "stepping/step_order.hpp"
 #include "system/loaded_component.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -52,6 +54,7 @@ std::size_t CoSimulation::componentIndex(const std::string& componentName, const
 
 void CoSimulation::connect(const SystemDescription& system) {
     std::vector<ComponentLink> links;
+    std::vector<VariableConnection> variableLinks;
     std::set<std::pair<std::size_t, std::string>> drivenInputs;
     for (const auto& k : system.connections) {
         const std::string context = "connection " + k.text();
@@ -84,18 +87,56 @@ void CoSimulation::connect(const SystemDescription& system) {
             case Channel::None: throw std::runtime_error(context + ": String connections are not supported");
         }
         links.push_back({from, to});
+        variableLinks.push_back({from, variableIndex(source, out), to, variableIndex(target, in)});
     }
+
+    std::vector<std::size_t> delayed;  // connections whose input takes the previous point's value
 
     if (options_.algorithm == Algorithm::Jacobi) {
         order_.resize(components_.size());
         std::iota(order_.begin(), order_.end(), std::size_t{0});
-        return;
+    } else {
+        std::vector<std::string> names;
+        for (const auto& c : components_) names.push_back(c.loaded().name);
+        StepOrder order = gaussSeidelOrder(names, links);
+        order_ = std::move(order.sequence);
+        for (auto& report : order.cycleReports) notes_.push_back(std::move(report));
+        delayed = std::move(order.brokenLinks);
     }
-    std::vector<std::string> names;
-    for (const auto& c : components_) names.push_back(c.loaded().name);
-    StepOrder order = gaussSeidelOrder(names, links);
-    order_ = std::move(order.sequence);
-    for (auto& report : order.cycleReports) notes_.push_back(std::move(report));
+    reportAlgebraicLoops(system, variableLinks, delayed);
+}
+
+std::size_t CoSimulation::variableIndex(const CoupledComponent& c, const importer::ModelVariable& v) {
+    return static_cast<std::size_t>(&v - c.loaded().description().variables.data());
+}
+
+void CoSimulation::reportAlgebraicLoops(const SystemDescription& system, const std::vector<VariableConnection>& links,
+                                        const std::vector<std::size_t>& delayed) {
+    const auto loops = findAlgebraicLoops(links, [&](std::size_t c, std::size_t output, std::size_t input) {
+        const auto& md = components_[c].loaded().description();
+        return md.dependsDirectly(md.variables[output], input);
+    });
+    for (const AlgebraicLoop& loop : loops) {
+        std::string text = "algebraic loop (direct feedthrough all round, from the units' ModelStructure): ";
+        std::string delayedHere;
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+            const std::string connection = system.connections[loop[i]].text();
+            text += (i ? ", " : "") + connection;
+            if (std::find(delayed.begin(), delayed.end(), loop[i]) != delayed.end())
+                delayedHere += (delayedHere.empty() ? "" : ", ") + connection;
+        }
+        if (options_.algorithm == Algorithm::Jacobi)
+            text += ". Jacobi never solves a loop within a communication point: every connection, these included, "
+                    "hands on the previous point's value (one step of delay)";
+        else
+            text += ". Gauss-Seidel does not iterate: it breaks the loop with a one-step delay at " + delayedHere +
+                    " (that input takes the previous communication point's value)";
+        algebraicLoops_.push_back(text);
+        notes_.push_back(std::move(text));
+    }
+    if (loops.empty() && options_.algorithm == Algorithm::GaussSeidel && !delayed.empty())
+        notes_.push_back("no algebraic loop: every cycle passes through a unit whose outputs on it do not depend "
+                         "directly on its inputs on it, so its delayed connection only shifts the coupling by a step");
 }
 
 std::pair<std::size_t, std::string> CoSimulation::splitColumnName(const std::string& column) const {
@@ -144,7 +185,7 @@ std::vector<std::string> CoSimulation::steppingOrder() const {
 }
 
 void CoSimulation::initialize(const TimeGrid& grid) {
-    for (auto& c : components_) c.instance().setupExperiment(grid.startTime(), grid.stopTime(), std::nullopt);
+    for (auto& c : components_) c.instance().setupExperiment(grid.startTime(), grid.stopTime(), options_.tolerance);
     for (auto& c : components_) c.instance().enterInitializationMode();
     for (auto& c : components_) c.instance().exitInitializationMode();
     for (auto& c : components_) c.pullObserved(grid.startTime());

@@ -9,11 +9,13 @@
 #pragma once
 
 #include "recorder/csv_recorder.hpp"
+#include "stepping/algebraic_loops.hpp"
 #include "stepping/algorithm.hpp"
 #include "stepping/coupled_component.hpp"
 #include "stepping/time_grid.hpp"
 #include "system/system_description.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,8 @@ struct RunOptions {
     std::vector<std::string> recorded;
     // true: columns are "<component>.<variable>"; false (one component): plain variable names.
     bool prefixColumns = true;
+    // Relative tolerance for fmi2SetupExperiment (toleranceDefined); none when empty.
+    std::optional<double> tolerance{};
 };
 
 class CoSimulation {
@@ -35,8 +39,11 @@ public:
     CoSimulation(const SystemDescription& system, RunOptions options);
 
     const std::vector<std::string>& columnNames() const { return columnNames_; }
-    // Facts about the run worth telling the user: broken ordering cycles, unrecorded outputs.
+    // Facts about the run worth telling the user: broken ordering cycles, algebraic loops and
+    // how they are handled, unrecorded outputs.
     const std::vector<std::string>& notes() const { return notes_; }
+    // One sentence per algebraic loop (also among the notes); empty when there is none.
+    const std::vector<std::string>& algebraicLoops() const { return algebraicLoops_; }
     const importer::ModelDescription& description(std::size_t component) const {
         return components_.at(component).loaded().description();
     }
@@ -56,6 +63,9 @@ private:
     };
 
     void connect(const SystemDescription& system);
+    static std::size_t variableIndex(const CoupledComponent& c, const importer::ModelVariable& v);
+    void reportAlgebraicLoops(const SystemDescription& system, const std::vector<VariableConnection>& links,
+                              const std::vector<std::size_t>& delayed);
     void resolveRecorded(std::vector<std::string> names);
     void record(double time, CsvRecorder& recorder);
     std::size_t componentIndex(const std::string& componentName, const std::string& context) const;
@@ -66,7 +76,7 @@ private:
     RunOptions options_;
     std::vector<CoupledComponent> components_;
     std::vector<std::size_t> order_;
-    std::vector<std::string> columnNames_, notes_;
+    std::vector<std::string> columnNames_, notes_, algebraicLoops_;
     std::vector<Column<double>> realColumns_;
     std::vector<Column<int>> integerColumns_;
     std::vector<Column<bool>> booleanColumns_;

@@ -6,6 +6,7 @@
 #include "stepping/experiment.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,14 @@ struct RunRequest {
     Algorithm algorithm = Algorithm::Jacobi;
     std::vector<std::string> recorded;  // empty: every output
     std::filesystem::path output;
+    std::optional<double> tolerance{};  // handed to every unit by fmi2SetupExperiment when given
 };
 
 struct RunSummary {
     std::filesystem::path output;
+    // Beside the CSV, "<name>.notes.txt": grid, algorithm, stepping order, how each input is
+    // coupled, and the notes (ordering cycles, algebraic loops and where they are delayed).
+    std::filesystem::path notesFile;
     std::int64_t rows = 0;  // communication points written, start included
     std::vector<std::string> columns;
     std::vector<std::string> steppingOrder;

@@ -42,9 +42,9 @@ Eigen::Index outputIndex(const lti::StateSpace& sys, const std::string& name) {
 
 }  // namespace
 
-ClosedLoopDesign designClosedLoop(const std::filesystem::path& folder) {
+ClosedLoopDesign designClosedLoop(const std::filesystem::path& structureFile, const std::filesystem::path& folder) {
     ClosedLoopDesign design;
-    design.plant = plant::plantModel(plant::loadStructure(AVCOSIM_PLANT_RESOURCES "/robust_study.urdf"));
+    design.plant = plant::plantModel(plant::loadStructure(structureFile));
     const Eigen::Index x2 = outputIndex(design.plant, "x2");
     lti::LqgWeights weights;
     weights.state = kX2Weight * design.plant.C.row(x2).transpose() * design.plant.C.row(x2);

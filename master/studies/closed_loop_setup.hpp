@@ -12,14 +12,14 @@
 namespace avcosim::master {
 
 struct ClosedLoopDesign {
-    lti::StateSpace plant;       // plantModel(robust_study.urdf): inputs u, d
+    lti::StateSpace plant;       // plantModel(structure file): inputs u, d
     lti::StateSpace controller;  // continuous LQG: inputs a2, a3 (measurements), output u
     std::filesystem::path controllerFile;  // the LQG as the LtiController reads it (y1, y2 -> u1)
 };
 
-// Designs the LQG on the robust-study plant (state weight on x2) and writes it to
-// folder/controller.json. Throws when the design or the file fails.
-ClosedLoopDesign designClosedLoop(const std::filesystem::path& folder);
+// Designs the LQG on the plant of structureFile (the robust study's robust_study.urdf; state
+// weight on x2) and writes it to folder/controller.json. Throws when the design or the file fails.
+ClosedLoopDesign designClosedLoop(const std::filesystem::path& structureFile, const std::filesystem::path& folder);
 
 struct ClosedLoopRun {
     bool controllerEnabled = true;  // false: the controller outputs 0 for the whole run

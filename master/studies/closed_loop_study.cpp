@@ -1,15 +1,17 @@
 #include "studies/closed_loop_study.hpp"
 
+#include "importer/fmu.hpp"
 #include "recorder/csv_table.hpp"
 #include "stepping/run_requests.hpp"
 #include "studies/closed_loop_setup.hpp"
 #include "studies/closed_loop_comparison.hpp"
+#include "studies/fmu_locator.hpp"
 #include "studies/study_report.hpp"
-
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace avcosim::master {
 
@@ -29,9 +31,18 @@ std::string stepLabel(double h) {
 
 }  // namespace
 
+ClosedLoopDesign designClosedLoopOnPackedPlant(const std::filesystem::path& folder) {
+    // The unpacked copy lives as long as `plant`: long enough for the design to read it.
+    const auto plant = importer::Fmu::load(packedFmu("ThreeCartPlant"));
+    const auto structure = plant->resourceDirectory() / "robust_study.urdf";
+    if (!std::filesystem::exists(structure))
+        throw std::runtime_error(plant->file().string() + " has no resources/robust_study.urdf");
+    return designClosedLoop(structure, folder);
+}
+
 void runClosedLoopStudy(const std::filesystem::path& folder) {
     StudyReport report(folder, "closed_loop: LQG on the robust-study plant, co-simulation vs monolithic");
-    const ClosedLoopDesign design = designClosedLoop(folder);
+    const ClosedLoopDesign design = designClosedLoopOnPackedPlant(folder);
     writeClosedLoopSystem(design, {true, kStopTime}, folder / "closed_loop.ssd");
     writeClosedLoopSystem(design, {false, kStopTime}, folder / "open_loop.ssd");
 
@@ -77,7 +88,7 @@ void runClosedLoopStudy(const std::filesystem::path& folder) {
     report.addParagraph(
         "Disturbance: unit white noise through Wdist = 0.25/(s+0.25) (DisturbanceSource), on cart 1 of the "
         "robust-study ThreeCartPlant (m = 1, k = 2, b = 0.01, actuator 1/(s/50+1)). Controller: continuous LQG "
-        "designed in core/lti on plantModel(robust_study.urdf), measuring a2 and a3 (the plant's am2, am3), state "
+        "designed in core/lti on plantModel(robust_study.urdf, read from the packed ThreeCartPlant's resources), measuring a2 and a3 (the plant's am2, am3), state "
         "weight on x2 only; the LtiController unit discretises it exactly over the communication step "
         "(controller.json). Open loop: the same system with the controller's enable time after the stop time.");
     report.addParagraph(

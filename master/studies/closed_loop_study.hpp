@@ -3,9 +3,15 @@
 // monolithic solution of the same loop; plus how that gap shrinks with the step.
 #pragma once
 
+#include "studies/closed_loop_setup.hpp"
+
 #include <filesystem>
 
 namespace avcosim::master {
+
+// designClosedLoop on robust_study.urdf as the packed ThreeCartPlant ships it in its resources,
+// so that the design and the co-simulated plant are the same structure, with or without sources.
+ClosedLoopDesign designClosedLoopOnPackedPlant(const std::filesystem::path& folder);
 
 void runClosedLoopStudy(const std::filesystem::path& folder);
 

@@ -23,7 +23,7 @@ protected:
     static void SetUpTestSuite() {
         folder_ = std::filesystem::temp_directory_path() / ("avcosim_design_test_" + std::to_string(::getpid()));
         std::filesystem::create_directories(folder_);
-        design_ = new ClosedLoopDesign(designClosedLoop(folder_));
+        design_ = new ClosedLoopDesign(designClosedLoop(AVCOSIM_ROBUST_STRUCTURE, folder_));
     }
     static void TearDownTestSuite() {
         delete design_;

@@ -5,7 +5,7 @@
 #include "recorder/csv_table.hpp"
 #include "stepping/run_requests.hpp"
 #include "studies/closed_loop_comparison.hpp"
-#include "studies/closed_loop_setup.hpp"
+#include "studies/closed_loop_study.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ class ClosedLoop : public ::testing::TestWithParam<Algorithm> {
 protected:
     static void SetUpTestSuite() {
         folder_ = new testing::TempFolder("closed_loop_test");
-        design_ = new ClosedLoopDesign(designClosedLoop(folder_->path()));
+        design_ = new ClosedLoopDesign(designClosedLoopOnPackedPlant(folder_->path()));
         writeClosedLoopSystem(*design_, {true, kStop}, folder_->path() / "closed.ssd");
     }
     static void TearDownTestSuite() {
@@ -61,13 +61,16 @@ INSTANTIATE_TEST_SUITE_P(BothOrderings, ClosedLoop, ::testing::Values(Algorithm:
 
 TEST(ClosedLoopOrdering, GaussSeidelReportsTheBrokenCycle) {
     testing::TempFolder folder("closed_loop_order");
-    const ClosedLoopDesign design = designClosedLoop(folder.path());
+    const ClosedLoopDesign design = designClosedLoopOnPackedPlant(folder.path());
     writeClosedLoopSystem(design, {true, 1.0}, folder.path() / "s.ssd");
     const auto summary =
         runSystemFile(folder.path() / "s.ssd", {{std::nullopt, std::nullopt, 0.01}, Algorithm::GaussSeidel, {"plant.x2"}, folder.path() / "o.csv"});
     EXPECT_EQ(summary.steppingOrder, (std::vector<std::string>{"disturbance", "plant", "controller"}));
-    ASSERT_EQ(summary.notes.size(), 1u);
+    ASSERT_EQ(summary.notes.size(), 2u);
     EXPECT_NE(summary.notes[0].find("plant -> controller -> plant"), std::string::npos) << summary.notes[0];
+    // The plant's accelerations do not depend directly on u (the actuator has a state): the cycle
+    // is no algebraic loop, as the units' ModelStructure says.
+    EXPECT_NE(summary.notes[1].find("no algebraic loop"), std::string::npos) << summary.notes[1];
     EXPECT_EQ(summary.rows, 101);  // DefaultExperiment 0..1 s written by the setup, h = 0.01
 }
 

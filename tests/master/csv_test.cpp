@@ -29,6 +29,23 @@ TEST(Csv, ValuesRoundTripBitForBit) {
     std::filesystem::remove(file);
 }
 
+TEST(Csv, StructuredNamesWithCommasAndQuotesAreQuoted) {
+    const auto file = tempFile("quoted.csv");
+    const double values[] = {1.0, 2.0, 3.0};
+    {
+        CsvRecorder rec(file, {"a.b[1,2]", "say \"hi\"", "der(x)"});
+        rec.writeRow(0.0, values);
+    }
+    std::ifstream in(file);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header, "time,\"a.b[1,2]\",\"say \"\"hi\"\"\",der(x)");
+    const auto table = CsvTable::read(file);
+    EXPECT_EQ(table.names(), (std::vector<std::string>{"time", "a.b[1,2]", "say \"hi\"", "der(x)"}));
+    EXPECT_EQ(table.column("a.b[1,2]")[0], 1.0);
+    std::filesystem::remove(file);
+}
+
 TEST(Csv, FlushedRowsAreOnDiskWhileTheRecorderIsOpen) {
     const auto file = tempFile("flush.csv");
     CsvRecorder rec(file, {"x"});

@@ -1,0 +1,37 @@
+/* Test FMUs written the way a small hand-made exporter writes them, straight from the FMI 2.0
+ * standard and without the project's export layer: one C file of fmi2* functions
+ * (foreign_fmi2.c) over a model file that defines `foreignModel`. Variables live in arrays
+ * indexed by value reference; Real and Integer references are numbered separately (the standard
+ * only asks for uniqueness per type), Enumerations go with the Integers. */
+#ifndef FOREIGN_MODEL_H
+#define FOREIGN_MODEL_H
+
+#include <stddef.h>
+
+#define FOREIGN_MAX_VARIABLES 16
+
+typedef struct {
+    double time;
+    double startTime;
+    double real[FOREIGN_MAX_VARIABLES];
+    int integer[FOREIGN_MAX_VARIABLES];
+} ModelData;
+
+typedef struct {
+    const char* guid;
+    unsigned nReals, nIntegers;
+    /* Model Exchange view: the continuous states and their derivatives, as Real references. */
+    unsigned nStates;
+    const unsigned* stateReferences;
+    const unsigned* derivativeReferences;
+    void (*setStartValues)(ModelData* m);
+    /* Outputs, derivatives and locals from time, states, inputs and parameters. */
+    void (*calculateValues)(ModelData* m);
+    /* Co-Simulation: advance the states from m->time by h (time is advanced by the caller).
+     * Returns NULL, or a message saying why the step failed. */
+    const char* (*doStep)(ModelData* m, double h);
+} ForeignModel;
+
+extern const ForeignModel foreignModel;
+
+#endif
