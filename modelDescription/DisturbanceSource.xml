@@ -11,6 +11,9 @@
         <Unit name="1/s">
             <BaseUnit s="-1"/>
         </Unit>
+        <Unit name="N2.s">
+            <BaseUnit kg="2" m="2" s="-3"/>
+        </Unit>
     </UnitDefinitions>
     <LogCategories>
         <Category name="logEvents"/>
@@ -57,6 +60,9 @@
         </ScalarVariable>
         <ScalarVariable name="stepTime" valueReference="11" description="step: when it rises; impulse: the first communication point at or after it carries the sample" causality="parameter" variability="fixed" initial="exact">
             <Real unit="s" start="0"/>
+        </ScalarVariable>
+        <ScalarVariable name="noiseIntensity" valueReference="12" description="coloured noise: two-sided PSD of a continuous white noise, used instead of noiseStd when &gt; 0 (sample std sqrt(noiseIntensity / h): the spectrum of d then does not depend on the step)" causality="parameter" variability="fixed" initial="exact">
+            <Real unit="N2.s" start="0"/>
         </ScalarVariable>
     </ModelVariables>
     <ModelStructure>

@@ -148,7 +148,7 @@
         <ScalarVariable name="integrator" valueReference="35" description="exact (zero-order-hold map, linear structures), cvode, or auto: exact when the structure is linear, cvode otherwise" causality="parameter" variability="fixed" initial="exact">
             <String start="auto"/>
         </ScalarVariable>
-        <ScalarVariable name="relTol" valueReference="36" description="CVODE relative tolerance" causality="parameter" variability="fixed" initial="exact">
+        <ScalarVariable name="relTol" valueReference="36" description="CVODE relative tolerance, unless fmi2SetupExperiment defines a tolerance, which is then used instead" causality="parameter" variability="fixed" initial="exact">
             <Real start="1e-08"/>
         </ScalarVariable>
         <ScalarVariable name="absTol" valueReference="37" description="CVODE absolute tolerance" causality="parameter" variability="fixed" initial="exact">

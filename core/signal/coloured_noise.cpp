@@ -15,12 +15,21 @@ ColouredNoise::ColouredNoise(double whiteStd, double gain, double pole, std::uin
                                     std::to_string(pole));
 }
 
+ColouredNoise ColouredNoise::fromIntensity(double intensity, double gain, double pole, std::uint64_t seed) {
+    if (!std::isfinite(intensity) || intensity <= 0.0)
+        throw std::invalid_argument("white noise intensity must be finite and > 0, got " + std::to_string(intensity));
+    ColouredNoise noise(1.0, gain, pole, seed);
+    noise.intensity_ = intensity;
+    return noise;
+}
+
 double ColouredNoise::advance(double h) {
     if (h != cachedStep_) {
         if (!(h > 0.0)) throw std::invalid_argument("coloured noise step must be > 0");
         decay_ = std::exp(-pole_ * h);
         // expm1 keeps the input gain accurate when pole * h is tiny.
         inputGain_ = -gain_ * std::expm1(-pole_ * h) / pole_;
+        if (intensity_ > 0.0) inputGain_ *= std::sqrt(intensity_ / h);
         cachedStep_ = h;
     }
     output_ = decay_ * output_ + inputGain_ * white_.next();

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -46,6 +47,9 @@ public:
     const std::string& resourceDirectory() const override { return resourceDirectory_; }
     const std::string& instanceName() const override { return instanceName_; }
     void log(const char* category, const std::string& message) const override;
+    std::optional<double> tolerance() const override {
+        return toleranceDefined_ ? std::optional<double>(tolerance_) : std::nullopt;
+    }
 
     // Messages of the layer itself, filed under the standard's category for the status.
     void logStatus(fmi2Status status, const std::string& message) const;

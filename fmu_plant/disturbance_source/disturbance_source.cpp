@@ -34,6 +34,11 @@ void DisturbanceSource::declare(fmi::Registry& r) {
     r.real(stepAmplitude_, parameter("stepAmplitude", "N", "step: final value; impulse: height of the single sample"));
     r.real(stepTime_, parameter("stepTime", "s", "step: when it rises; impulse: the first communication point at "
                                                  "or after it carries the sample"));
+    // Declared last: the value references of the earlier variables stay as they were.
+    r.real(noiseIntensity_, parameter("noiseIntensity", "N2.s",
+                                      "coloured noise: two-sided PSD of a continuous white noise, used instead of "
+                                      "noiseStd when > 0 (sample std sqrt(noiseIntensity / h): the spectrum of d then "
+                                      "does not depend on the step)"));
 }
 
 DisturbanceSource::Kind DisturbanceSource::parseKind(const std::string& text) {
@@ -64,8 +69,17 @@ void DisturbanceSource::initialize(const fmi::Context&, double startTime) {
     white_.reset();
     try {
         switch (kind_) {
-        case Kind::colouredNoise: coloured_.emplace(noiseStd_, filterGain_, filterPole_, seedOf(seed_)); break;
-        case Kind::whiteNoise: white_.emplace(noiseStd_, seedOf(seed_)); break;
+        case Kind::colouredNoise:
+            if (noiseIntensity_ != 0.0)
+                coloured_.emplace(signal::ColouredNoise::fromIntensity(noiseIntensity_, filterGain_, filterPole_, seedOf(seed_)));
+            else
+                coloured_.emplace(noiseStd_, filterGain_, filterPole_, seedOf(seed_));
+            break;
+        case Kind::whiteNoise:
+            // A held sample of continuous white noise has no step-free variance to offer here.
+            if (noiseIntensity_ != 0.0) throw fmi::UnitError("noiseIntensity applies to coloured_noise; white_noise takes noiseStd");
+            white_.emplace(noiseStd_, seedOf(seed_));
+            break;
         case Kind::multisine: buildMultisine(); break;
         case Kind::step:
         case Kind::impulse:

@@ -33,6 +33,7 @@ private:
     // Parameters (start values = defaults: the robust study's Wdist = 0.25/(s + 0.25)).
     std::string kindText_ = "coloured_noise";
     double noiseStd_ = 1.0;
+    double noiseIntensity_ = 0.0;  // 0: noiseStd per held sample (the studies' default so far)
     int seed_ = 1;
     double filterGain_ = 0.25;
     double filterPole_ = 0.25;

@@ -9,7 +9,7 @@ avcosim::fmi::UnitInfo avcosimUnitInfo() {
     info.description = "Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), "
                        "white noise, multisine, step or impulse; seeded and reproducible";
     info.logCategories = {"logEvents", "logStatusError"};
-    info.units = {{"N", 1, 1, -2}, {"s", 0, 0, 1}, {"1/s", 0, 0, -1}};
+    info.units = {{"N", 1, 1, -2}, {"s", 0, 0, 1}, {"1/s", 0, 0, -1}, {"N2.s", 2, 2, -3}};
     info.defaultExperiment = {0.0, 10.0, 1e-2, 0.0};
     return info;
 }

@@ -84,7 +84,8 @@ void ThreeCartPlant::declare(fmi::Registry& r) {
     r.string(integrator_, parameter("integrator", "",
                                     "exact (zero-order-hold map, linear structures), cvode, or auto: exact when the "
                                     "structure is linear, cvode otherwise"));
-    r.real(relTol_, parameter("relTol", "", "CVODE relative tolerance"));
+    r.real(relTol_, parameter("relTol", "", "CVODE relative tolerance, unless fmi2SetupExperiment defines a tolerance, "
+                                            "which is then used instead"));
     r.real(absTol_, parameter("absTol", "", "CVODE absolute tolerance"));
 }
 
@@ -103,7 +104,7 @@ void ThreeCartPlant::initialize(const fmi::Context& context, double) {
                                  " carts; this unit models exactly " + std::to_string(kCarts));
         bindAccelerometers();
         dynamics_.emplace(model_);
-        chooseStepper();
+        chooseStepper(context);
         if (delayBufferLength_ < 1) throw fmi::UnitError("delayBufferLength must be >= 1");
         delay_.emplace(inputDelay_, static_cast<std::size_t>(delayBufferLength_));
         noise_.emplace(sensorNoiseStd_, static_cast<std::uint64_t>(static_cast<std::uint32_t>(noiseSeed_)));
@@ -129,7 +130,7 @@ void ThreeCartPlant::bindAccelerometers() {
     }
 }
 
-void ThreeCartPlant::chooseStepper() {
+void ThreeCartPlant::chooseStepper(const fmi::Context& context) {
     const bool linear = model_.isLinear();
     if (integrator_ == "exact" && !linear)
         throw fmi::UnitError("integrator 'exact' needs a linear structure; this one has cubic springs or actuator "
@@ -138,8 +139,13 @@ void ThreeCartPlant::chooseStepper() {
         stepper_ = std::make_unique<ZohStepper>(plantModel(model_));
         activeIntegrator_ = "exact";
     } else if (integrator_ == "cvode" || integrator_ == "auto") {
-        stepper_ = std::make_unique<CvodeStepper>(*dynamics_, relTol_, absTol_);
+        // The importer's tolerance, when it defines one, is what the whole simulation asked for.
+        const std::optional<double> requested = context.tolerance();
+        activeRelTol_ = requested.value_or(relTol_);
+        stepper_ = std::make_unique<CvodeStepper>(*dynamics_, activeRelTol_, absTol_);
         activeIntegrator_ = "cvode";
+        context.log("logEvents", "CVODE relTol " + std::to_string(activeRelTol_) +
+                                     (requested ? " (fmi2SetupExperiment tolerance)" : " (parameter relTol)"));
     } else {
         throw fmi::UnitError("integrator '" + integrator_ + "' is not one of exact, cvode, auto");
     }

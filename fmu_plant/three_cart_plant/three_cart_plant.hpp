@@ -31,10 +31,12 @@ public:
 
     // Which stepper initialize() chose: "exact" or "cvode".
     const std::string& activeIntegrator() const { return activeIntegrator_; }
+    // CVODE's relative tolerance: the fmi2SetupExperiment tolerance when defined, else relTol.
+    double activeRelTol() const { return activeRelTol_; }
 
 private:
     std::filesystem::path structureFile(const fmi::Context& context) const;
-    void chooseStepper();
+    void chooseStepper(const fmi::Context& context);
     void bindAccelerometers();
     void drawSensorNoise();
 
@@ -60,6 +62,7 @@ private:
     std::optional<PlantDynamics> dynamics_;
     std::unique_ptr<PlantStepper> stepper_;
     std::string activeIntegrator_;
+    double activeRelTol_ = 0.0;
     std::optional<InputDelay> delay_;
     std::optional<signal::GaussianNoise> noise_;
     std::array<std::size_t, kCarts> sensorCart_{};

@@ -2,6 +2,7 @@
 // direct feedthrough, an integrator, parameters of every type (fixed and tunable), a calculated
 // parameter, a String read from a resource file at initialization, hidden state, a log category,
 // and a switch that makes every step fail with StepDiscarded.
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -45,6 +46,9 @@ public:
         if (!in) throw UnitError("ConformanceProbe: cannot open greeting resource '" + path + "'");
         std::getline(in, greeting_);
         context.log("logProbe", "read greeting from " + path);
+        char tolerance[64] = "no tolerance defined";
+        if (const auto t = context.tolerance()) std::snprintf(tolerance, sizeof tolerance, "tolerance %g", *t);
+        context.log("logProbe", tolerance);
         gainSquared_ = gain_ * gain_;
         steps_ = stepOffset_;
         x_ = 0.0;

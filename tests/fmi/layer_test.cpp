@@ -176,6 +176,18 @@ TEST_F(Layer, FmuStatePointersAreChecked) {
     EXPECT_EQ(fmi2SetFMUstate(c_, reused), fmi2Error);  // freed
 }
 
+TEST_F(Layer, TheSetupExperimentToleranceReachesTheUnitUntilReset) {
+    ASSERT_NE(make(true), nullptr);
+    ASSERT_EQ(fmi2SetupExperiment(c_, fmi2True, 1e-5, 0.0, fmi2False, 0), fmi2OK);
+    ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
+    ASSERT_EQ(fmi2ExitInitializationMode(c_), fmi2OK);
+    EXPECT_TRUE(log_.has("logProbe: tolerance 1e-05"));
+    EXPECT_FALSE(log_.has("no tolerance defined"));
+    ASSERT_EQ(fmi2Reset(c_), fmi2OK);
+    start();  // toleranceDefined = false
+    EXPECT_TRUE(log_.has("logProbe: no tolerance defined"));
+}
+
 TEST_F(Layer, StepBeyondStopTimeIsRefused) {
     ASSERT_NE(make(), nullptr);
     ASSERT_EQ(fmi2SetupExperiment(c_, fmi2False, 0, 0.0, fmi2True, 0.15), fmi2OK);

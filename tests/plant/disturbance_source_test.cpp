@@ -35,6 +35,27 @@ TEST(DisturbanceSource, ColouredNoiseIsTheAdaptiveStudysFilterOnSeededNoise) {
     for (std::size_t k = 1; k < d.size(); ++k) EXPECT_EQ(d[k], reference.advance(h)) << k;
 }
 
+// Coloured noise from a white-noise intensity S through 8/(s + 10) (the adaptive study's Wdist):
+// the stationary variance is S gain^2 / (2 pole) = 6.4 whatever the step. The estimate over
+// T = 2000 s of a process with correlation time 1/pole = 0.1 s has a relative standard error of
+// about sqrt(2 / (pole T)) = 1%; the tolerance is 4 of those. The discretisation itself is
+// exact for held samples and within 0.1% of the continuous variance at pole h <= 0.1.
+TEST(DisturbanceSource, NoiseIntensityGivesTheSameVarianceAtEveryStep) {
+    const double intensity = 2.0, gain = 8.0, pole = 10.0, duration = 2000.0, settle = 1.0;
+    const double expected = intensity * gain * gain / (2.0 * pole);
+    for (const double h : {0.01, 1.0 / 1600}) {
+        SourceUnderTest s;
+        s.real("noiseIntensity") = intensity;
+        s.real("filterGain") = gain;
+        s.real("filterPole") = pole;
+        s.integer("seed") = 3;
+        s.unit.initialize(s.context, 0.0);
+        const auto d = run(s, h, static_cast<int>(std::lround(duration / h)));
+        const std::vector<double> stationary(d.begin() + std::lround(settle / h), d.end());
+        EXPECT_NEAR(signal::variance(stationary) / expected, 1.0, 0.04) << "h = " << h;
+    }
+}
+
 TEST(DisturbanceSource, SameSeedSameSignal) {
     auto signalFor = [](const char* kind, int seed) {
         SourceUnderTest s;
@@ -156,6 +177,15 @@ TEST(DisturbanceSource, ClearErrors) {
     EXPECT_NE(multisineError("", "", "", false).find("at least one"), std::string::npos);
     EXPECT_NE(initializationError([](auto& s) { s.real("filterPole") = 0.0; }).find("pole"), std::string::npos);
     EXPECT_NE(initializationError([](auto& s) { s.real("noiseStd") = -1.0; }).find("standard deviation"), std::string::npos);
+}
+
+TEST(DisturbanceSource, NoiseIntensityIsForColouredNoiseOnly) {
+    EXPECT_NE(initializationError([](auto& s) {
+                  s.string("kind") = "white_noise";
+                  s.real("noiseIntensity") = 1.0;
+              }).find("noiseIntensity applies to coloured_noise"),
+              std::string::npos);
+    EXPECT_NE(initializationError([](auto& s) { s.real("noiseIntensity") = -1.0; }).find("intensity"), std::string::npos);
 }
 
 }  // namespace

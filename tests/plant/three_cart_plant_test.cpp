@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -32,6 +33,43 @@ std::vector<std::vector<double>> simulate(PlantUnderTest& p, double h, int steps
         y.push_back(outputs(p));
     }
     return y;
+}
+
+// Largest error of x2 over the run against the exact map, relative to its peak.
+double cvodeError(PlantUnderTest& cvode) {
+    PlantUnderTest exact;
+    exact.string("structure") = "adaptive_study";
+    exact.initialize();
+    const double h = 1.0 / 1600;
+    const auto a = simulate(exact, h, 800), b = simulate(cvode, h, 800);
+    double scale = 0.0, error = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        scale = std::max(scale, std::abs(a[k][1]));
+        error = std::max(error, std::abs(a[k][1] - b[k][1]));
+    }
+    return error / scale;
+}
+
+TEST(ThreeCartPlant, TheSetupExperimentToleranceReplacesRelTol) {
+    PlantUnderTest strict, loose;
+    for (auto* p : {&strict, &loose}) {
+        p->string("structure") = "adaptive_study";
+        p->string("integrator") = "cvode";
+        p->real("relTol") = 1e-10;
+        p->real("absTol") = 1e-14;
+    }
+    loose.context.setupTolerance = 1e-3;
+    strict.initialize();
+    loose.initialize();
+    EXPECT_EQ(strict.unit.activeRelTol(), 1e-10);
+    EXPECT_EQ(loose.unit.activeRelTol(), 1e-3);
+    EXPECT_NE(std::find(loose.context.messages.begin(), loose.context.messages.end(),
+                        "logEvents: CVODE relTol 0.001000 (fmi2SetupExperiment tolerance)"),
+              loose.context.messages.end());
+    // The tolerance really reaches the solver: seven decades looser is visibly less accurate.
+    const double strictError = cvodeError(strict), looseError = cvodeError(loose);
+    EXPECT_LT(strictError, 1e-6);
+    EXPECT_GT(looseError, 100.0 * strictError);
 }
 
 TEST(ThreeCartPlant, DefaultsToTheRobustStudyWithTheExactMap) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,9 @@ public:
     void log(const char* category, const std::string& message) const override {
         messages.push_back(std::string(category) + ": " + message);
     }
+    std::optional<double> tolerance() const override { return setupTolerance; }
     mutable std::vector<std::string> messages;
+    std::optional<double> setupTolerance;  // as fmi2SetupExperiment would define it
 
 private:
     std::string resources_ = AVCOSIM_PLANT_RESOURCE_DIR;

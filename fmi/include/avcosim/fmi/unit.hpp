@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,6 +71,9 @@ public:
     virtual const std::string& instanceName() const = 0;
     // category must be one of UnitInfo::logCategories; filtered by fmi2SetDebugLogging.
     virtual void log(const char* category, const std::string& message) const = 0;
+    // The relative tolerance fmi2SetupExperiment defined (toleranceDefined = true), for units
+    // with an error-controlled solver; empty when the importer defined none.
+    virtual std::optional<double> tolerance() const { return std::nullopt; }
 };
 
 // Byte stream for FMU state: a unit writes everything that is not a declared variable
