@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DisturbanceSource" guid="{30843179-d08e-445f-a9a8-434656e96d37}" description="Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), white noise, multisine, step or impulse; seeded and reproducible" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DisturbanceSource" guid="{75118cf1-209f-44ab-86fa-b68cc377959a}" description="Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), white noise, multisine, step or impulse; seeded and reproducible" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
     <CoSimulation modelIdentifier="DisturbanceSource" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
     <UnitDefinitions>
         <Unit name="N">

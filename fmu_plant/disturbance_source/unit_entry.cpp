@@ -5,7 +5,7 @@ avcosim::fmi::UnitInfo avcosimUnitInfo() {
     avcosim::fmi::UnitInfo info;
     info.modelName = "DisturbanceSource";
     info.modelIdentifier = "DisturbanceSource";
-    info.guid = "{30843179-d08e-445f-a9a8-434656e96d37}";
+    info.guid = "{75118cf1-209f-44ab-86fa-b68cc377959a}";
     info.description = "Disturbance force: coloured noise (white noise through gain/(s + pole), exact per step), "
                        "white noise, multisine, step or impulse; seeded and reproducible";
     info.logCategories = {"logEvents", "logStatusError"};
