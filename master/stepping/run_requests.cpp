@@ -14,10 +14,10 @@ void writeRunNotes(const RunSummary& summary, const TimeGrid& grid, Algorithm al
                    std::optional<double> tolerance) {
     if (summary.notesFile.has_parent_path()) std::filesystem::create_directories(summary.notesFile.parent_path());
     std::ofstream out(summary.notesFile);
-    out.precision(17);
+    out.precision(15);
     out << "csv: " << summary.output.filename().string() << "\n"
         << "grid: t = " << grid.startTime() << " + n * " << grid.nominalStep() << " s up to " << grid.stopTime()
-        << " s (" << grid.steps() << " steps, the last one shortened to land on the stop time)\n"
+        << " s (" << grid.steps() << " steps, the last one shortened when needed to land on the stop time)\n"
         << "algorithm: " << algorithmName(algorithm) << "\n";
     if (tolerance) out << "tolerance: " << *tolerance << " (fmi2SetupExperiment)\n";
     out << "stepping order:";
