@@ -27,8 +27,8 @@ FrequencyResponse::FrequencyResponse(const lti::StateSpace& sys) {
 }
 
 Eigen::MatrixXcd FrequencyResponse::at(double omega) const {
-    if (std::isinf(omega)) return D_.cast<std::complex<double>>();
     const Eigen::Index n = H_.rows();
+    if (std::isinf(omega) || n == 0) return D_.cast<std::complex<double>>();
     // Gaussian elimination of the Hessenberg matrix (j omega I - H): only one subdiagonal entry
     // per column, with partial pivoting between the two candidate rows.
     Eigen::MatrixXcd M = -H_.cast<std::complex<double>>();
