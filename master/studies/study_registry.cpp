@@ -3,6 +3,7 @@
 #include "studies/adaptive/adaptive_study.hpp"
 #include "studies/adaptive/identification_study.hpp"
 #include "studies/closed_loop_study.hpp"
+#include "studies/comparison/comparison_study.hpp"
 #include "studies/robust/robust_study.hpp"
 
 #include <stdexcept>
@@ -19,6 +20,9 @@ const std::vector<StudyEntry>& studies() {
          adaptive_study::runAdaptiveStudy},
         {"robust", "H-infinity, complex and mixed mu, order reduction and worst case (ch. 4), co-simulated through the units",
          runRobustStudy},
+        {"comparison", "best robust (H-infinity) vs best adaptive (RLS) on the wide-band plant, periodic and non-periodic "
+                       "disturbances, attenuation, effort and time per sample (ch. 6)",
+         comparison::runComparisonStudy},
     };
     return all;
 }
