@@ -30,7 +30,7 @@ struct WidebandWeights {
     double am1Gain = 1.0;  // wa
     // Wu = (controlGainHigh s + controlGainLow wc) / (s + wc), wc = 2 pi controlCornerHz:
     // controlGainLow at DC, rising from wc * low / high and reaching controlGainHigh above wc.
-    double controlGainLow = 1e-2;
+    double controlGainLow = 1.0;
     double controlGainHigh = 30.0;
     double controlCornerHz = 150.0;
     // The delay the co-simulated loop adds (zero-order hold and held measurements), modelled as a

@@ -1,0 +1,58 @@
+#include "studies/comparison/compared_controllers.hpp"
+
+#include "studies/adaptive/study_systems.hpp"
+#include "studies/fmu_locator.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace avcosim::master::comparison {
+
+namespace {
+
+SsdComponent controllerComponent(const std::string& modelIdentifier, std::vector<SsdParameter> parameters,
+                                 const std::vector<std::pair<std::string, std::string>>& measurements,
+                                 const std::string& output) {
+    using C = ConnectorKind;
+    std::vector<SsdConnector> connectors{{output, C::Output, SsdType::Real}};
+    for (const auto& [from, to] : measurements) connectors.push_back({to, C::Input, SsdType::Real});
+    return {"controller", packedFmu(modelIdentifier).string(), std::move(connectors), std::move(parameters)};
+}
+
+}  // namespace
+
+ComparedController robustController(const std::string& controllerFile, double enableTime) {
+    const std::vector<std::pair<std::string, std::string>> measurements{{"am1", "y1"}, {"am2", "y2"}};
+    return {"robust",
+            "H-infinity (LtiController)",
+            controllerComponent("LtiController",
+                                {{"controllerFile", SsdType::String, controllerFile},
+                                 {"enableTime", SsdType::Real, adaptive_study::exactText(enableTime)}},
+                                measurements, "u1"),
+            measurements,
+            "u1"};
+}
+
+const adaptive_study::ControlCase& rlsCase() {
+    static const adaptive_study::ControlCase rls = [] {
+        const auto cases = adaptive_study::controlCases(0);
+        const auto it = std::find_if(cases.begin(), cases.end(), [](const auto& c) { return c.key == "rls"; });
+        if (it == cases.end()) throw std::logic_error("the adaptive study has no case 'rls'");
+        return *it;
+    }();
+    return rls;
+}
+
+ComparedController adaptiveController(const std::string& secondaryFile, const std::string& couplingFile,
+                                      double enableTime) {
+    const adaptive_study::ControllerUnit unit =
+        adaptive_study::controllerUnit(rlsCase(), secondaryFile, couplingFile, enableTime);
+    const std::vector<std::pair<std::string, std::string>> measurements{{"am1", "x"}, {"am2", "e"}};
+    return {"adaptive",
+            "RLS feedforward with coupling compensation (RlsFeedforwardController)",
+            controllerComponent(unit.modelIdentifier, unit.parameters, measurements, "u"),
+            measurements,
+            "u"};
+}
+
+}  // namespace avcosim::master::comparison

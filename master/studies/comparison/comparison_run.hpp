@@ -1,0 +1,30 @@
+// One co-simulated run of the final comparison: ThreeCartPlant.fmu (adaptive_study structure,
+// accelerometer noise), the disturbance unit and, closed loop, the controller unit, stepped by
+// the master at 1600 Hz with Gauss-Seidel ordering, plant first: the command computed from the
+// measurements at t_n is held over [t_n, t_n+1], as the adaptive study runs its loops. Open loop
+// is the same system without the controller (u stays 0), with the same disturbance and sensor
+// noise sequences, so that open and closed residuals differ by the control alone.
+#pragma once
+
+#include "studies/comparison/compared_controllers.hpp"
+#include "studies/comparison/disturbance_cases.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace avcosim::master::comparison {
+
+struct RunRecord {
+    std::string csv;  // the master's record, relative to the study folder
+    std::vector<double> time, am1, am2, fs, u, d;  // one value per communication point
+    double secondsPerSample = 0.0;  // wall clock of the whole co-simulation (CSV writing included)
+};
+
+// Writes <tag>.ssd and <tag>.csv into folder; controller nullptr: open loop. Throws when the run
+// fails or the stepping order is not disturbance, plant, controller.
+RunRecord runComparison(const std::filesystem::path& folder, const std::string& tag,
+                        const DisturbanceCase& disturbance, const ComparedController* controller, double stopTime,
+                        std::int64_t noiseSeed);
+
+}  // namespace avcosim::master::comparison
