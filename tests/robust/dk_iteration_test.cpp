@@ -1,0 +1,108 @@
+#include "robust/dk_iteration.hpp"
+#include "robust/robust_margins.hpp"
+#include "lti/frequency_response.hpp"
+#include "lti/interconnect.hpp"
+#include "lti/stability.hpp"
+#include "lti/sum_block.hpp"
+#include "lti/transfer_function.hpp"
+#include "test_systems.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace avcosim::robust {
+namespace {
+
+// A small disturbance-rejection problem: G = 1/(s + a), a in [0.5, 1.5], an input-multiplicative
+// dynamic uncertainty weighted by 0.5 (s + 1)/(s + 10), performance WP (y + d) with integral-like
+// weight, control weight 0.1, measurement noise 0.01. Inputs [d, n, u], outputs [e1, e2, ym].
+UncertainSystem smallPlant() {
+    auto lag = [](const std::vector<double>& p) {
+        lti::StateSpace s = testing::makeSystem(Eigen::MatrixXd::Constant(1, 1, -p[0]), Eigen::MatrixXd::Ones(1, 1),
+                                                Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1));
+        s.inputs = {"up"};
+        s.outputs = {"g"};
+        return s;
+    };
+    const PulledOutParameters G = pullOutParameters(lag, {{"a", 1.0, 0.5, 1.5}});
+    const std::vector<lti::StateSpace> blocks{
+        G.system,
+        lti::sumblk("up = u + dT_in1"),
+        lti::tf({0.5, 0.5}, {1.0, 10.0}, "u", "dT_out1"),
+        lti::sumblk("y = g + d"),
+        lti::tf({0.4, 0.8}, {1.0, 0.02}, "y", "e1"),
+        lti::staticGain(Eigen::MatrixXd::Constant(1, 1, 0.1), {"u"}, {"e2"}),
+        lti::staticGain(Eigen::MatrixXd::Constant(1, 1, 0.01), {"n"}, {"nu"}),
+        lti::sumblk("ym = y + nu"),
+    };
+    const lti::StateSpace M = lti::connect(blocks, {"a_in1", "dT_in1", "d", "n", "u"}, {"a_out1", "dT_out1", "e1", "e2", "ym"});
+    auto elements = G.parameters;
+    elements.push_back(complexBlock("dT", 1, 1.0));
+    return UncertainSystem(M, elements);
+}
+
+DkOptions smallOptions() {
+    DkOptions o;
+    o.frequencies = lti::logspace(-2, 3, 40);
+    o.maxIterations = 3;
+    o.maxScalingOrder = 2;
+    return o;
+}
+
+TEST(DkIteration, NeverWorseThanTheFirstHinfControllerAndEveryStepStable) {
+    const UncertainSystem P = smallPlant();
+    const DkOptions options = smallOptions();
+    const DkResult dk = dkIteration(P, 1, 1, options);
+    ASSERT_GE(dk.log.size(), 2u);
+    EXPECT_LE(dk.mu, dk.log.front().muPeak);
+    EXPECT_FALSE(dk.stopReason.empty());
+    for (const auto& entry : dk.log) {
+        EXPECT_TRUE(entry.closedLoopStable) << "iteration " << entry.iteration;
+        EXPECT_GT(entry.gamma, 0.0);
+        // The mixed bound (real parameter kept real) never exceeds the complex cover's.
+        EXPECT_LE(entry.mixedMuPeak, entry.muPeak * (1 + 1e-6)) << "iteration " << entry.iteration;
+        if (entry.iteration > 0) {
+            ASSERT_EQ(entry.scalingOrders.size(), 2u);
+            // Each D-scale fitted within 0.1 decade over the grid (the tolerance is 0.05; order 2 may stop short).
+            EXPECT_LT(entry.scalingFitError, 0.1) << "iteration " << entry.iteration;
+            EXPECT_EQ(entry.controllerOrder, P.lft().states() + 2 * (entry.scalingOrders[0] + entry.scalingOrders[1]));
+        }
+    }
+    // The figures are recomputed independently from the returned controller.
+    const UncertainSystem closed = P.closeLoop(dk.controller, 1, 1);
+    EXPECT_TRUE(lti::isStable(closed.lft()));
+    const MuAnalysis check = robustPerformance(closed, options.frequencies, RealParameters::AsComplex, true);
+    EXPECT_NEAR(check.peakUpper, dk.mu, 1e-9 * dk.mu);
+    EXPECT_LE(check.peakLower, check.peakUpper * (1 + 1e-6));
+    const MuAnalysis mixed = robustPerformance(P.closeLoop(dk.bestMixedController, 1, 1), options.frequencies);
+    EXPECT_NEAR(mixed.peakUpper, dk.bestMixedMu, 1e-9 * dk.bestMixedMu);
+    // Robust stability is proven on the grid (mixed mu < 1), so sampled plants must be stable.
+    const double stabilityMu = robustStability(P.closeLoop(dk.bestMixedController, 1, 1), options.frequencies).peakUpper;
+    ASSERT_LT(stabilityMu, 1.0);
+    for (const auto& plant : P.sample(4, 50)) {
+        EXPECT_TRUE(lti::isStable(lti::lowerLft(plant, dk.bestMixedController, 1, 1)));
+    }
+}
+
+TEST(DkIteration, DScalingImprovesMuOnThisProblem) {
+    const DkResult dk = dkIteration(smallPlant(), 1, 1, smallOptions());
+    // Measured: the first D-K step lowers peak complex mu of the H-infinity design.
+    EXPECT_LT(dk.mu, dk.log.front().muPeak * 0.999);
+    EXPECT_GT(dk.bestIteration, 0);
+    for (const auto& e : dk.log)
+        std::printf("iteration %d: mu %.4f (mixed %.4f) gamma %.4f order %d fit %.3f, %.2f s\n", e.iteration, e.muPeak,
+                    e.mixedMuPeak, e.gamma, e.controllerOrder, e.scalingFitError, e.seconds);
+}
+
+TEST(DkIteration, InconsistentOptionsAreRefused) {
+    DkOptions o = smallOptions();
+    o.frequencies.clear();
+    EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
+    o = smallOptions();
+    o.maxIterations = -1;
+    EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace avcosim::robust
