@@ -35,6 +35,9 @@ constexpr adaptive_study::Window kWindow{10.0, kStopTime};
 constexpr std::size_t kPathTaps = 2400;
 constexpr std::size_t kPsdSegment = 4096;
 constexpr std::uint64_t kTonesSeed = 2015, kColouredSeed = 8;
+// Further draws of each disturbance (tones, noise sequence), scored by attenuation only, to tell
+// whether the verdict belongs to one draw or holds across draws.
+constexpr std::uint64_t kOtherDraws = 2;
 constexpr std::int64_t kSensorNoiseSeed = 21;
 // The machine is shared: each timing is repeated and the fastest pass kept, the one least
 // disturbed by other work.
@@ -239,6 +242,32 @@ void runComparisonStudy(const std::filesystem::path& folder) {
                         residualSeries, 0.0, kStopTime});
     }
 
+    // Attenuation of both controllers for other draws of each disturbance; "<key>_draw<k>" tags.
+    std::string drawsTable = "| disturbance (draw) | robust | adaptive | larger |\n|---|---:|---:|---|\n";
+    std::map<std::string, int> drawsWon;  // by disturbance key: draws where the main draw's winner wins
+    for (std::uint64_t k = 1; k <= kOtherDraws; ++k) {
+        const DisturbanceCase other = periodicDisturbance(kTonesSeed + 10 * k);
+        for (const DisturbanceCase& dist :
+             {other, nonPeriodicDisturbance(kColouredSeed + k, other.forceRms, kH)}) {
+            const std::string drawTag = dist.key + "_draw" + std::to_string(k);
+            const RunRecord open = runComparison(folder, drawTag + "_open", dist, nullptr, kStopTime, kSensorNoiseSeed + k);
+            std::map<std::string, Outcome> byController;
+            for (const ComparedController* controller : {&robust, &adaptive}) {
+                const RunRecord closed =
+                    runComparison(folder, drawTag + "_" + controller->key, dist, controller, kStopTime, kSensorNoiseSeed + k);
+                byController[controller->key].scores = scoreAgainstOpen(open, closed, kWindow, kFs);
+                figure(drawTag + "_" + controller->key + "_attenuation", byController[controller->key].scores.attenuationDb,
+                       "dB", "attenuation of am2, " + controller->title + ", " + dist.description,
+                       {open.csv, closed.csv});
+            }
+            const std::string larger = winner(byController);
+            if (larger == winner(outcomes.at(dist.key))) ++drawsWon[dist.key];
+            drawsTable += "| " + dist.title + " (" + drawTag + ") | " +
+                          format(byController.at("robust").scores.attenuationDb) + " dB | " +
+                          format(byController.at("adaptive").scores.attenuationDb) + " dB | " + larger + " |\n";
+        }
+    }
+
     const std::string periodicWinner = winner(outcomes.at("periodic"));
     const std::string nonPeriodicWinner = winner(outcomes.at("non_periodic"));
     const auto att = [&](const std::string& d, const std::string& c) {
@@ -290,6 +319,10 @@ void runComparisonStudy(const std::filesystem::path& folder) {
         "). The study concludes that the adaptive filter wins on periodic and the robust controller on non-periodic "
         "disturbances; this measurement " +
         (agrees ? std::string("agrees with it.") : std::string("does not reproduce it in full.")) +
+        " On " + std::to_string(kOtherDraws) + " further draws of each disturbance (other tones and phases, other "
+        "noise sequences; table below) the same controller attenuates more in " +
+        std::to_string(drawsWon["periodic"]) + " of " + std::to_string(kOtherDraws) + " periodic and " +
+        std::to_string(drawsWon["non_periodic"]) + " of " + std::to_string(kOtherDraws) + " non-periodic draws." +
         " Control effort (RMS actuator force fs): periodic, robust " + force("periodic", "robust") + ", adaptive " +
         force("periodic", "adaptive") + "; non-periodic, robust " + force("non_periodic", "robust") + ", adaptive " +
         force("non_periodic", "adaptive") + ". Compute per sample (core algorithm): robust " +
@@ -297,7 +330,7 @@ void runComparisonStudy(const std::filesystem::path& folder) {
         "; both are far below the 625 µs a sample allows, and the whole co-simulation step (plant, disturbance, "
         "controller, master, CSV) is dominated by the rest of the loop for the robust controller. The study also "
         "credits the robust controller with less control effort: by RMS force that holds here under " +
-        lessEffort() + ".");
+        lessEffort() + ".\n\n" + drawsTable);
     report.write();
 }
 
