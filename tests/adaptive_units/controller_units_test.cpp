@@ -3,9 +3,11 @@
 #include "unit_harness.hpp"
 
 #include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/feedback_transform_domain_fxlms.hpp"
 #include "adaptive/fxlms.hpp"
 #include "adaptive/path_contribution.hpp"
 #include "adaptive/rls_feedforward.hpp"
+#include "adaptive/transform_domain_fxlms.hpp"
 
 #include <gtest/gtest.h>
 
@@ -63,6 +65,53 @@ TEST(AdaptiveUnits, FeedbackFxlmsControllerMatchesTheCoreFilter) {
     const LoopResult r = runLoop(unit, false, kNoCoupling, [&](double, double e) { return core.step(e); }, 8000);
     EXPECT_LT(r.maxDifference, 1e-12);
     EXPECT_LT(r.lastPower, 1e-3 * r.firstPower) << "the loop did not converge";
+}
+
+// The transform-domain form observes while open: the core filter is driven the same way,
+// observe(x, e) for the first kOpenSamples samples, step(x, e) after.
+constexpr int kOpenSamples = 160;  // enableTime 0.1 s
+
+std::function<double(double, double)> openThenClosed(std::function<void(double, double)> observe,
+                                                     std::function<double(double, double)> step) {
+    return [observe = std::move(observe), step = std::move(step), n = 0](double x, double e) mutable {
+        if (n++ >= kOpenSamples) return step(x, e);
+        observe(x, e);
+        return 0.0;
+    };
+}
+
+TEST(AdaptiveUnits, FxlmsControllerTransformDomainWithCouplingMatchesTheCoreFilter) {
+    const std::vector<double> coupling{0.0, 0.3, -0.2, 0.1};
+    auto unit = instantiate("FxlmsController", {{"secondaryPathFile", writeFir("td_secondary", ringingPath()).string()},
+                                                {"couplingPathFile", writeFir("td_coupling", coupling).string()},
+                                                {"transformDomain", "true"}, {"length", "32"}, {"stepSize", "0.5"},
+                                                {"powerWindow", "400"}, {"regularisation", "0.001"},
+                                                {"enableTime", "0.1"}});
+    unit.exitInitializationMode();
+    adaptive::TransformDomainFxLms core(
+        {.length = 32, .stepSize = 0.5, .powerWindow = 400, .regularisation = 1e-3}, ringingPath(), coupling);
+    const LoopResult r = runLoop(unit, true, coupling,
+                                 openThenClosed([&](double x, double) { core.observe(x); },
+                                                [&](double x, double e) { return core.step(x, e); }),
+                                 8000);
+    EXPECT_LT(r.maxDifference, 1e-12);
+    EXPECT_LT(r.lastPower, 1e-6 * r.firstPower) << "the loop did not converge";
+}
+
+TEST(AdaptiveUnits, FeedbackFxlmsControllerTransformDomainMatchesTheCoreFilter) {
+    auto unit = instantiate("FeedbackFxlmsController",
+                            {{"secondaryPathFile", writeFir("ftd_secondary", ringingPath()).string()},
+                             {"transformDomain", "true"}, {"length", "32"}, {"stepSize", "0.5"},
+                             {"powerWindow", "400"}, {"regularisation", "0.001"}, {"enableTime", "0.1"}});
+    unit.exitInitializationMode();
+    adaptive::FeedbackTransformDomainFxLms core(
+        {.length = 32, .stepSize = 0.5, .powerWindow = 400, .regularisation = 1e-3}, ringingPath());
+    const LoopResult r = runLoop(unit, false, kNoCoupling,
+                                 openThenClosed([&](double, double e) { core.observe(e); },
+                                                [&](double, double e) { return core.step(e); }),
+                                 8000);
+    EXPECT_LT(r.maxDifference, 1e-12);
+    EXPECT_LT(r.lastPower, 1e-6 * r.firstPower) << "the loop did not converge";
 }
 
 TEST(AdaptiveUnits, RlsFeedforwardControllerWithCouplingMatchesTheCoreFilter) {
