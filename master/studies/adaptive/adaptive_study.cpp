@@ -23,9 +23,11 @@ namespace avcosim::master::adaptive_study {
 namespace {
 
 constexpr double kFs = adaptive::studySampleRate;
-// Annex C runs 200 frames of 512 samples (64 s) and closes the loop after half of them.
-constexpr LoopTiming kTiming{64.0, 32.0};
-constexpr Window kOpenWindow{22.0, 32.0}, kClosedWindow{54.0, 64.0};
+// Annex C runs 200 frames of 512 samples (64 s) and closes the loop after half of them; here the
+// loop is closed at the same 32 s but left to run 160 s more, so that the slowly converging plain
+// forms show where they get to (the transform-domain forms settle within seconds).
+constexpr LoopTiming kTiming{192.0, 32.0};
+constexpr Window kOpenWindow{22.0, 32.0}, kClosedWindow{182.0, 192.0};
 constexpr std::size_t kTrueTaps = 6400;
 constexpr std::size_t kModelLength = 800;      // FIR models and secondary-path estimates, as Annex B
 constexpr std::size_t kLongLength = 1600;      // estimates closing loops on the continuous plant
@@ -75,19 +77,27 @@ Paths identifyAll(const std::filesystem::path& folder) {
 
 struct Scored {
     ControlScores scores;
+    std::vector<double> toneTimes;  // s, per tone of the case
     double bestFixedDb = 0.0;
     double secondsPerSample = 0.0;
     std::string csv, psdCsv;
 };
 
 // The yardstick's data: the disturbance at the error sensor and the reference the filter should
-// act on (disturbance at am1 for the feedforward kinds, the residual's disturbance for feedback).
+// act on (disturbance at am1 for the feedforward kinds, the residual's disturbance for feedback),
+// computed on the part of the record the closed window and the filter's history need.
 double yardstick(const ControlCase& c, const LoopRecord& r, const std::vector<double>& primary,
                  const std::vector<double>& image, const std::vector<double>& secondary) {
-    const std::vector<double> target = firFiltered(primary, r.d);
-    const std::vector<double> reference = c.kind == ControllerKind::feedbackFxlms ? target : firFiltered(image, r.d);
+    const auto window = inWindow(r.d, kClosedWindow, kFs);
+    const std::size_t to = std::size_t(window.data() - r.d.data()) + window.size();
+    // Each FIR needs its own length of input before its output is exact.
+    const std::size_t history = c.length + primary.size() + image.size() + secondary.size();
+    const std::size_t start = to - window.size() - history;
+    const auto d = std::span<const double>(r.d).subspan(start, to - start);
+    const std::vector<double> target = firFiltered(primary, d);
+    const std::vector<double> reference = c.kind == ControllerKind::feedbackFxlms ? target : firFiltered(image, d);
     const std::vector<double> filtered = firFiltered(secondary, reference);
-    return bestFixedFilterDb(inWindow(target, kClosedWindow, kFs), inWindow(filtered, kClosedWindow, kFs), c.length,
+    return bestFixedFilterDb(target, filtered, history, d.size(), secondary, c.length,
                              kSensorNoiseStd * kSensorNoiseStd);
 }
 
@@ -96,6 +106,8 @@ Scored score(const std::filesystem::path& folder, const std::string& tag, const 
              const std::vector<double>& secondary) {
     Scored s;
     s.scores = scoreRun(r.am2, r.u, kOpenWindow, kClosedWindow, kTiming.enableTime, kFs);
+    s.toneTimes = toneConvergenceTimes(r.am2, c.toneFrequencies, kTiming.enableTime, kClosedWindow, kFs,
+                                       std::sqrt(s.scores.residualVarClosed));
     s.bestFixedDb = yardstick(c, r, primary, image, secondary);
     s.secondsPerSample = r.secondsPerSample;
     s.csv = tag + ".csv";
@@ -108,7 +120,9 @@ Scored score(const std::filesystem::path& folder, const std::string& tag, const 
     return s;
 }
 
-nlohmann::ordered_json toJson(const Scored& s) {
+nlohmann::ordered_json toJson(const ControlCase& c, const Scored& s) {
+    nlohmann::ordered_json tones;
+    for (std::size_t i = 0; i < s.toneTimes.size(); ++i) tones[fixed(c.toneFrequencies[i], "%g")] = s.toneTimes[i];
     return {{"attenuation_db", s.scores.attenuationDb},
             {"residual_var_open", s.scores.residualVarOpen},
             {"residual_var_closed", s.scores.residualVarClosed},
@@ -120,6 +134,7 @@ nlohmann::ordered_json toJson(const Scored& s) {
             {"control_rms", s.scores.controlRms},
             {"seconds_per_sample", s.secondsPerSample},
             {"best_fixed_filter_db", s.bestFixedDb},
+            {"tone_time_to_3db_s", tones},
             {"psd_csv", s.psdCsv}};
 }
 
@@ -137,6 +152,8 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
         "| controller | study (FIR models) | attenuation, FIR / continuous | best fixed filter, FIR / continuous | "
         "time to 3 dB of final, FIR / continuous | control RMS, FIR / continuous | time per sample: controller on "
         "FIR / whole co-simulation |\n|---|---:|---:|---:|---:|---:|---:|\n";
+    std::string toneTable = "| controller | seconds after enabling until each tone of am2 stays within 3 dB of its final "
+                            "amplitude (or below the noise), FIR / continuous (–: never) |\n|---|---|\n";
     std::vector<std::string> failures;
     int noiseSeed = 11;
     for (const ControlCase& c : controlCases(kDisturbanceSeed)) {
@@ -145,7 +162,7 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
         const auto attempt = [&](const std::string& model, auto&& run) {
             try {
                 runs[model] = run();
-                results[c.key][model] = toJson(*runs[model]);
+                results[c.key][model] = toJson(c, *runs[model]);
             } catch (const std::exception& e) {
                 failures.push_back(c.key + " on the " + model + " loop: " + e.what());
                 results[c.key][model] = {{"error", e.what()}};
@@ -156,7 +173,8 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
             return score(folder, c.key + "_fir", c, r, firPlant.primary, firPlant.image, firPlant.secondary);
         });
         attempt("continuous", [&] {
-            const bool feedback = c.kind == ControllerKind::feedbackFxlms;
+            // Both rebuild the disturbance as e - S_hat u, which the 800-tap estimate's missing tail spoils.
+            const bool feedback = c.kind == ControllerKind::feedbackFxlms || c.transformDomain;
             const LoopRecord r = runContinuousLoop(folder, c.key + "_continuous", c, kTiming,
                                                    feedback ? paths.longSecondaryFile : paths.secondaryFile,
                                                    paths.longCouplingFile, noiseSeed);
@@ -177,6 +195,16 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
                  pair([](const Scored& s) { return s.scores.controlRms; }, "%.3g", "") + " | " +
                  pair([](const Scored& s) { return s.secondsPerSample * 1e6; }, "%.2f", " µs") + " |\n";
 
+        std::string toneRow = "| " + c.key + " |";
+        for (std::size_t i = 0; i < c.toneFrequencies.size(); ++i) {
+            const auto tone = [&](const std::string& model) {
+                const double t = runs[model] ? runs[model]->toneTimes[i] : -1.0;
+                return t < 0.0 ? std::string("–") : fixed(t);
+            };
+            toneRow += " " + fixed(c.toneFrequencies[i], "%g") + " Hz: " + tone("fir") + " / " + tone("continuous") +
+                       ";";
+        }
+        toneTable += toneRow + " |\n";
         std::vector<PlotSeries> psd;
         for (const std::string model : {"fir", "continuous"}) {
             if (!runs[model]) continue;
@@ -194,22 +222,42 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
 
     report.addParagraph("Attenuation = 10 log10(var(am2) open / var(am2) closed), open window " +
                         fixed(kOpenWindow.from, "%g") + "–" + fixed(kOpenWindow.to, "%g") + " s, closed window " +
-                        fixed(kClosedWindow.from, "%g") + "–" + fixed(kClosedWindow.to, "%g") +
-                        " s of a 64 s run, the controller enabled at 32 s (Annex C: 200 frames of 512 samples, "
-                        "control from frame 101).\n\n" + table);
+                        fixed(kClosedWindow.from, "%g") + "–" + fixed(kClosedWindow.to, "%g") + " s of a " +
+                        fixed(kTiming.stopTime, "%g") + " s run, the controller enabled at " +
+                        fixed(kTiming.enableTime, "%g") +
+                        " s (Annex C closes the loop after 100 frames of 512 samples, 32 s, and stops at 64 s; the "
+                        "run is longer here so that the plain forms show where they get to).\n\n" + table);
     report.addParagraph(
-        "Settings chosen for this plant: FxLMS 500 taps and feedback FxLMS 800 taps (Annex C lengths) with the step "
-        "normalised by the filtered-reference power, mu = 0.002 (the study's plain steps 2.5e-7 and 1.8e-7 belong to its "
-        "unit-norm FIR models; mu = 0.01 diverged in two of the loops); RLS 70 taps, lambda = 1 (Annex C3), p0 = 1 in the "
-        "modified filtered-reference form. FIR loop: the four paths and the controllers' secondary-path estimate are "
-        "the 800-tap NLMS estimates identified here by co-simulation (as the study's FIR models). Continuous plant: "
-        "the controllers get the same 800-tap secondary estimate, except feedback FxLMS, whose regenerated reference "
-        "goes unstable with it (the truncated tail closes a loop) and gets a 1600-tap estimate; RLS compensates the "
-        "coupling with a 1600-tap estimate. FxLMS takes am1 as measured (coupling included, uncompensated, as Annex C1). "
-        "Best fixed filter: least squares (autocorrelation method, ridge 1e-9) of the same length on the disturbance "
-        "part of the closed window, acting on the disturbance's image at am1 (feedback: on the disturbance at am2) "
-        "through the secondary path (FIR model, or the 6400-tap true response for the continuous plant), sensor noise "
-        "variance added on both sides; being an approximation with a tiny ridge it is not a strict bound.");
+        "Disturbance: as Annex C, each multisine (phases drawn from a seed) passed through the colouring 8/(s + 10) "
+        "of Annex B2 (Wdist, part of the identified global primary path PgNLMS through which Annex C drives every "
+        "disturbance), applied as its exact steady state (each tone scaled by 8/|jw + 10| and delayed by "
+        "atan(w/10)); it enters the plant as the force on cart 1. Annex C1's code actually drives its primary path "
+        "with white noise (xp = randn, the 24 harmonics it builds are unused); the harmonics are used here, as the "
+        "issue states.");
+    report.addParagraph(
+        "Settings chosen for this plant. Plain forms (as the study ran them): FxLMS 500 taps, feedback FxLMS 800 taps "
+        "(Annex C lengths), step normalised by the filtered-reference power, mu = 0.002 (the study's plain steps "
+        "2.5e-7 and 1.8e-7 belong to its unit-norm FIR models; mu = 0.01 diverged). Transform-domain modified forms "
+        "(TransformDomainFxLms): the weights act on the sliding DFT of the reference, each bin's step is divided by "
+        "its filtered-reference power (averaged over 1 s, floor 1e-3 of the mean bin power), and the error is rebuilt "
+        "for the current weights, so the step bound is that of NLMS (mu < 2) instead of one set by the secondary "
+        "path's delay and its 27 Hz resonance; mu = 0.5 (a quarter of the bound) gives every bin a time constant of "
+        "about 2L samples. Feedforward length 640 = two periods of the 5 Hz fundamental, so that every harmonic sits "
+        "on a bin; at the study's 500 they fall between bins and the transform no longer separates them (the 500 row). "
+        "Feedback 800 (Annex C2): all six tones but 15 Hz on bins. The transform-domain units take their input in "
+        "while the loop is open, so that they start with full transform windows. The feedforward transform-domain "
+        "form compensates the coupling u -> am1 (a fast filter closes that loop and goes unstable without it, on "
+        "FIR models as on the continuous plant). RLS 70 taps, lambda = 1 (Annex C3), p0 = 1, modified "
+        "filtered-reference form. FIR loop: the four paths and the secondary-path estimate are the 800-tap NLMS "
+        "estimates identified here by co-simulation (as the study's FIR models); the coupling is in the reference "
+        "only for the controllers that compensate it (Annex C3 models it; C1 has none). Continuous plant: 800-tap "
+        "secondary estimate, except the feedback forms, whose regenerated reference goes unstable with its truncated "
+        "tail and get a 1600-tap estimate; coupling compensation with a 1600-tap estimate; the plain FxLMS takes am1 "
+        "as measured, coupling included (as Annex C1). Best fixed filter: the least-squares FIR of the same length "
+        "and structure over the closed window (covariance method, regressors from before the window) with the "
+        "expected cost of the sensor noise both sensors add (noise variance times the secondary path's "
+        "autocorrelation), on the FIR models or, for the continuous plant, the 6400-tap true responses.");
+    report.addParagraph("Convergence of each tone:\n\n" + toneTable);
     for (const auto& f : failures) report.addParagraph("Failed: " + f);
     report.write();
 

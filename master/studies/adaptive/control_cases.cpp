@@ -2,19 +2,33 @@
 
 #include "studies/adaptive/study_systems.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace avcosim::master::adaptive_study {
 
 namespace {
 
-signal::Multisine sines(std::vector<double> amplitudes, std::vector<double> frequencies, std::uint64_t seed) {
+// The transform-domain forms' settings beside the case's length and step: bin powers averaged
+// over one second, floor 1e-3 of the mean bin power (a bin 30 dB below the mean still gets its
+// full normalisation, a bin holding only sensor noise does not get a step of 1 / ~0).
+constexpr double kPowerWindow = 1600.0, kBinRegularisation = 1e-3;
+
+signal::Multisine colouredSines(std::vector<double> amplitudes, std::vector<double> frequencies,
+                                std::uint64_t seed) {
     signal::Multisine m{std::move(amplitudes), std::move(frequencies), {}};
     m.phasesRad = signal::randomPhases(m.amplitudes.size(), seed);
     m.validate();
-    return m;
+    return coloured(m, kColouringGain, kColouringPole);
 }
 
 adaptive::FxLmsOptions fxlmsOptions(const ControlCase& c) {
     return {.length = c.length, .stepSize = c.stepSize, .leakage = 1.0, .normalised = true, .regularisation = 1e-6};
+}
+
+adaptive::TransformDomainFxLmsOptions transformDomainOptions(const ControlCase& c) {
+    return {.length = c.length, .stepSize = c.stepSize, .powerWindow = kPowerWindow,
+            .regularisation = kBinRegularisation};
 }
 
 adaptive::RlsOptions rlsOptions(const ControlCase& c) {
@@ -23,36 +37,76 @@ adaptive::RlsOptions rlsOptions(const ControlCase& c) {
 }
 
 decltype(auto) makeFilter(const ControlCase& c, const PathEstimates& e) {
-    using Filter = std::variant<adaptive::FxLms, adaptive::FeedbackFxLms, adaptive::RlsFeedforward>;
+    using Filter = std::variant<adaptive::FxLms, adaptive::FeedbackFxLms, adaptive::TransformDomainFxLms,
+                                adaptive::FeedbackTransformDomainFxLms, adaptive::RlsFeedforward>;
+    const auto coupling = c.compensateCoupling ? e.coupling : std::vector<double>{};
     switch (c.kind) {
-    case ControllerKind::fxlms: return Filter(std::in_place_type<adaptive::FxLms>, fxlmsOptions(c), e.secondary);
+    case ControllerKind::fxlms:
+        if (c.transformDomain)
+            return Filter(std::in_place_type<adaptive::TransformDomainFxLms>, transformDomainOptions(c), e.secondary,
+                          coupling);
+        return Filter(std::in_place_type<adaptive::FxLms>, fxlmsOptions(c), e.secondary);
     case ControllerKind::feedbackFxlms:
+        if (c.transformDomain)
+            return Filter(std::in_place_type<adaptive::FeedbackTransformDomainFxLms>, transformDomainOptions(c),
+                          e.secondary);
         return Filter(std::in_place_type<adaptive::FeedbackFxLms>, fxlmsOptions(c), e.secondary);
     case ControllerKind::rls: break;
     }
-    return Filter(std::in_place_type<adaptive::RlsFeedforward>, rlsOptions(c), e.secondary,
-                  c.compensateCoupling ? e.coupling : std::vector<double>{});
+    return Filter(std::in_place_type<adaptive::RlsFeedforward>, rlsOptions(c), e.secondary, coupling);
 }
 
 }  // namespace
+
+signal::Multisine coloured(const signal::Multisine& m, double gain, double pole) {
+    signal::Multisine out = m;
+    for (std::size_t i = 0; i < out.amplitudes.size(); ++i) {
+        const double w = 2.0 * std::numbers::pi * out.frequenciesHz[i];
+        out.amplitudes[i] *= gain / std::hypot(w, pole);
+        out.phasesRad[i] -= std::atan2(w, pole);
+    }
+    return out;
+}
 
 std::vector<ControlCase> controlCases(std::uint64_t seed) {
     std::vector<double> harmonics, ones(24, 1.0);
     for (int k = 1; k <= 24; ++k) harmonics.push_back(5.0 * k);
     const std::vector<double> six{10, 15, 20, 30, 50, 60};
-    // Normalised steps: the plain steps of Annex C (2.5e-7, 1.8e-7) belong to the study's unit-norm
-    // FIR models; normalising by the filtered-reference power makes the step independent of the
-    // plant's scale. 0.01 diverged (feedback FxLMS on the FIR models, FxLMS on the continuous plant);
-    // 0.002, the value used, stays stable in all four loops.
+    const auto feedforward = colouredSines(ones, harmonics, seed);
+    const auto feedback = colouredSines({0.9, 0.8, 0.75, 0.5, 0.4, 0.2}, six, seed + 1);
+    const auto rls = colouredSines({0.6, 0.5, 0.45, 0.3, 0.2, 0.1}, six, seed + 2);
+    // Plain forms: step normalised by the filtered-reference power, mu = 0.002 (the study's plain
+    // steps 2.5e-7 and 1.8e-7 belong to its unit-norm FIR models; 0.01 diverged).
+    // Transform-domain forms: mu = 0.5, a quarter of the bound 2 of the modified form, each bin's
+    // time constant about L / mu = 2L samples (0.8 s at 640). The feedforward filter gets 640
+    // features, two periods of the 5 Hz fundamental, so that every harmonic sits on a DFT bin; at
+    // the study's 500 the harmonics fall between bins (3.2 Hz apart), the transform no longer
+    // separates them, and convergence is far slower (the 500-feature row shows it). 800 for the
+    // feedback form (Annex C2) puts all six tones but 15 Hz on bins (2 Hz apart).
+    const auto feedforwardCase = [&](std::string key, std::string title, std::size_t length, double step,
+                                     bool transformDomain) {
+        return ControlCase{.key = std::move(key), .title = std::move(title), .kind = ControllerKind::fxlms,
+                           .disturbance = feedforward, .toneFrequencies = harmonics, .length = length,
+                           .stepSize = step, .transformDomain = transformDomain,
+                           .compensateCoupling = transformDomain, .studyAttenuationDb = 26.4};
+    };
+    const auto feedbackCase = [&](std::string key, std::string title, double step, bool transformDomain) {
+        return ControlCase{.key = std::move(key), .title = std::move(title), .kind = ControllerKind::feedbackFxlms,
+                           .disturbance = feedback, .toneFrequencies = six, .length = 800, .stepSize = step,
+                           .transformDomain = transformDomain, .studyAttenuationDb = 20.0};
+    };
     return {
-        {"fxlms", "feedforward FxLMS (reference am1)", ControllerKind::fxlms, sines(ones, harmonics, seed), 500, 0.002,
-         0.0, 1.0, false, 26.4},
-        {"feedback_fxlms", "feedback FxLMS", ControllerKind::feedbackFxlms,
-         sines({0.9, 0.8, 0.75, 0.5, 0.4, 0.2}, six, seed + 1), 800, 0.002, 0.0, 1.0, false, 20.0},
+        feedforwardCase("fxlms", "feedforward FxLMS, plain, 500 (reference am1)", 500, 0.002, false),
+        feedforwardCase("fxlms_td", "feedforward FxLMS, transform-domain modified, 640", 640, 0.5, true),
+        feedforwardCase("fxlms_td500", "feedforward FxLMS, transform-domain modified, 500", 500, 0.5, true),
+        feedbackCase("feedback_fxlms", "feedback FxLMS, plain, 800", 0.002, false),
+        feedbackCase("feedback_fxlms_td", "feedback FxLMS, transform-domain modified, 800", 0.5, true),
         // lambda = 1 as Annex C3; p0 = 1 (a large initial inverse covariance: fast start, which the
         // modified filtered-reference form tolerates).
-        {"rls", "RLS feedforward with feedback-coupling compensation", ControllerKind::rls,
-         sines({0.6, 0.5, 0.45, 0.3, 0.2, 0.1}, six, seed + 2), 70, 0.0, 1.0, 1.0, true, 39.2},
+        ControlCase{.key = "rls", .title = "RLS feedforward with feedback-coupling compensation, 70",
+                    .kind = ControllerKind::rls, .disturbance = rls, .toneFrequencies = six, .length = 70,
+                    .initialInverseCovariance = 1.0, .forgettingFactor = 1.0, .compensateCoupling = true,
+                    .studyAttenuationDb = 39.2},
     };
 }
 
@@ -62,12 +116,19 @@ CoreController::CoreController(const ControlCase& c, const PathEstimates& estima
 double CoreController::step(double reference, double error) {
     return std::visit(
         [&](auto& f) {
-            if constexpr (std::is_same_v<std::decay_t<decltype(f)>, adaptive::FeedbackFxLms>)
+            using Filter = std::decay_t<decltype(f)>;
+            if constexpr (std::is_same_v<Filter, adaptive::FeedbackFxLms> ||
+                          std::is_same_v<Filter, adaptive::FeedbackTransformDomainFxLms>)
                 return f.step(error);
             else
                 return f.step(reference, error);
         },
         filter_);
+}
+
+void CoreController::observe(double reference, double error) {
+    if (auto* f = std::get_if<adaptive::TransformDomainFxLms>(&filter_)) f->observe(reference);
+    if (auto* f = std::get_if<adaptive::FeedbackTransformDomainFxLms>(&filter_)) f->observe(error);
 }
 
 adaptive::FilterStatus CoreController::status() const {
@@ -92,8 +153,16 @@ ControllerUnit controllerUnit(const ControlCase& c, const std::string& secondary
     }
     p.push_back({"length", SsdType::Integer, std::to_string(c.length)});
     p.push_back({"stepSize", real, exactText(c.stepSize)});
-    p.push_back({"normalised", SsdType::Boolean, "true"});
-    p.push_back({"regularisation", real, "1e-06"});
+    if (c.transformDomain) {
+        p.push_back({"transformDomain", SsdType::Boolean, "true"});
+        p.push_back({"powerWindow", real, exactText(kPowerWindow)});
+        p.push_back({"regularisation", real, exactText(kBinRegularisation)});
+    } else {
+        p.push_back({"normalised", SsdType::Boolean, "true"});
+        p.push_back({"regularisation", real, "1e-06"});
+    }
+    if (c.compensateCoupling && c.kind == ControllerKind::fxlms)
+        p.push_back({"couplingPathFile", SsdType::String, couplingFile});
     if (c.kind == ControllerKind::fxlms) return {"FxlmsController", std::move(p), true};
     return {"FeedbackFxlmsController", std::move(p), false};
 }

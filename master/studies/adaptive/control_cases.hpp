@@ -4,8 +4,10 @@
 #pragma once
 
 #include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/feedback_transform_domain_fxlms.hpp"
 #include "adaptive/fxlms.hpp"
 #include "adaptive/rls_feedforward.hpp"
+#include "adaptive/transform_domain_fxlms.hpp"
 #include "signal/multisine.hpp"
 #include "system/system_description.hpp"
 
@@ -18,20 +20,33 @@ namespace avcosim::master::adaptive_study {
 enum class ControllerKind { fxlms, feedbackFxlms, rls };
 
 struct ControlCase {
-    std::string key;    // "fxlms", "feedback_fxlms", "rls" (metrics.json keys)
+    std::string key;    // "fxlms", "feedback_fxlms", "rls", ... (metrics.json keys)
     std::string title;
     ControllerKind kind;
-    signal::Multisine disturbance;  // force d on cart 1 (N)
-    std::size_t length = 0;         // taps of the control filter
+    signal::Multisine disturbance;  // force d on cart 1 (N), the colouring 8/(s + 10) included
+    std::vector<double> toneFrequencies;  // Hz, for the per-tone convergence times
+    std::size_t length = 0;         // taps of the control filter (features of the transform form)
     double stepSize = 0.0;          // FxLMS kinds: normalised step mu
+    bool transformDomain = false;   // FxLMS kinds: TransformDomainFxLms instead of FxLms
     double initialInverseCovariance = 0.0;  // RLS: p0
     double forgettingFactor = 1.0;          // RLS: lambda
-    bool compensateCoupling = false;        // RLS: remove F_hat u from the reference
-    double studyAttenuationDb = 0.0;        // the study's figure for this controller
+    bool compensateCoupling = false;        // feedforward: remove F_hat u from the reference
+    double studyAttenuationDb = 0.0;        // the study's figure for this structure
 };
 
+// The colouring filter of the disturbance (Annex B2: Wdist = 8/(s + 10), part of the identified
+// primary path the study's Annex C drives).
+inline constexpr double kColouringGain = 8.0, kColouringPole = 10.0;
+
+// The steady state of the multisine m after gain/(s + pole): each tone scaled by
+// gain / |j w + pole| and delayed by atan(w / pole). Exact once the filter's own transient
+// (time constant 1 / pole = 0.1 s) has died out, long before any window the study measures.
+signal::Multisine coloured(const signal::Multisine& m, double gain, double pole);
+
 // FxLMS: 24 harmonics of 5 Hz, unit amplitudes, random phases; feedback FxLMS and RLS: six sines
-// at 10, 15, 20, 30, 50, 60 Hz with Annex C2 and C3 amplitudes. Phases drawn from `seed`.
+// at 10, 15, 20, 30, 50, 60 Hz with Annex C2 and C3 amplitudes; all through the colouring. Each
+// FxLMS structure as the study ran it (plain, normalised step) and in the transform-domain
+// modified form. Phases drawn from `seed`.
 std::vector<ControlCase> controlCases(std::uint64_t seed);
 
 // The path estimates a controller is given (FIR taps at 1600 Hz, h[0] first).
@@ -46,11 +61,15 @@ public:
     CoreController(const ControlCase& c, const PathEstimates& estimates);
     // Returns u(n); the feedback kind ignores the reference.
     double step(double reference, double error);
+    // While open: the transform-domain forms take their input in (as their units do); no-op otherwise.
+    void observe(double reference, double error);
     adaptive::FilterStatus status() const;
     const std::string& message() const;
 
 private:
-    std::variant<adaptive::FxLms, adaptive::FeedbackFxLms, adaptive::RlsFeedforward> filter_;
+    std::variant<adaptive::FxLms, adaptive::FeedbackFxLms, adaptive::TransformDomainFxLms,
+                 adaptive::FeedbackTransformDomainFxLms, adaptive::RlsFeedforward>
+        filter_;
 };
 
 // The controller unit of the case and its parameters (file parameters absolute).

@@ -95,9 +95,14 @@ LoopRecord runFirLoop(const ControlCase& c, const FirPlant& plant, const PathEst
         const double t = double(k) * kPeriod;
         // Outputs at t_k from the inputs held over the samples before it, as the plant unit reports them.
         const double e = primary.predicted() + secondary.predicted() + errorNoise.next();
-        const double x = image.predicted() + coupling.predicted() + referenceNoise.next();
+        // Annex C1 leaves the coupling out of FxLMS's reference; C3 models it for RLS. Here it is in
+        // whenever the controller compensates it.
+        const double x = image.predicted() + (c.compensateCoupling ? coupling.predicted() : 0.0) +
+                         referenceNoise.next();
         double u = 0.0;
-        if (t >= timing.enableTime - 0.5 * kPeriod) {
+        if (t < timing.enableTime - 0.5 * kPeriod) {
+            controller.observe(x, e);
+        } else {
             const auto start = std::chrono::steady_clock::now();
             u = controller.step(x, e);
             controllerTime += std::chrono::steady_clock::now() - start;

@@ -4,7 +4,8 @@
 //    first, so that the control computed from the residual at t_n is held over [t_n, t_n+1]:
 //    the path the controller sees is then the identified response, h[0] = 0;
 //  - fir: the study's loop, FIR models of the four paths and the core filter, computed directly:
-//    e(n) = (P d)(n) + (S u)(n) + noise,  x(n) = (I d)(n) + (F u)(n) + noise.
+//    e(n) = (P d)(n) + (S u)(n) + noise,  x(n) = (I d)(n) + (F u)(n) + noise, the coupling F u
+//    in the reference only for the controllers that compensate it (Annex C3; C1 has none).
 #pragma once
 
 #include "studies/adaptive/control_cases.hpp"

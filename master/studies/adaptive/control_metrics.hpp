@@ -27,12 +27,27 @@ ControlScores scoreRun(std::span<const double> am2, std::span<const double> u, c
                        const Window& closed, double enableTime, double sampleRate);
 
 // Attenuation (dB) of the best fixed FIR w of `length` taps acting on a reference r through the
-// secondary path s: residual = target + w * (s * r), given filteredReference = s * r over the same
-// samples as target. w by least squares (autocorrelation method, slightly regularised: a multisine
-// makes the normal equations singular). noiseVar, the sensor noise both residuals carry, is added
-// to the variance with and without the filter.
-double bestFixedFilterDb(std::span<const double> target, std::span<const double> filteredReference,
-                         std::size_t length, double noiseVar);
+// secondary path s, given target (the disturbance at the error sensor) and filtered = s * r over
+// a whole record, scored on the samples [from, to), from >= length. The residual there is
+//   target + w * (filtered + s * v) + n,
+// v and n the white noise of the reference and error sensors (variance noiseVar each). w
+// minimises its expected mean square: least squares over the window (covariance method: the
+// regressors reach back before `from`, no zero padding, so a cancellable multisine is cancelled
+// down to what the noise allows) plus noiseVar * T_s, T_s the autocorrelation matrix of s, the
+// price of the reference noise a large filter amplifies. That noise term is what keeps the
+// problem well posed for a multisine; the result is the bound an adaptive filter of the same
+// length and structure is measured against.
+double bestFixedFilterDb(std::span<const double> target, std::span<const double> filtered, std::size_t from,
+                         std::size_t to, std::span<const double> secondary, std::size_t length, double noiseVar);
+
+// For each tone frequency (Hz): seconds after enableTime until the tone's amplitude in x, measured
+// on 0.4 s blocks (whole periods of every multiple of 2.5 Hz), comes within 3 dB of its amplitude
+// over the closed window (or below three times a block's noise level, noiseStd being the std of
+// the broadband part of x, e.g. the closed-window residual) and stays
+// there up to the end of the closed window; negative when it never does.
+std::vector<double> toneConvergenceTimes(std::span<const double> x, std::span<const double> frequenciesHz,
+                                         double enableTime, const Window& closed, double sampleRate,
+                                         double noiseStd);
 
 // y = h * x, the first x.size() samples.
 std::vector<double> firFiltered(std::span<const double> h, std::span<const double> x);
