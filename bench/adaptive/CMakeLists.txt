@@ -1,2 +1,9 @@
 add_executable(adaptive_bench adaptive_bench.cpp)
 target_link_libraries(adaptive_bench PRIVATE avcosim_adaptive benchmark::benchmark benchmark::benchmark_main)
+# The whole loop through the master and the packed units.
+if(TARGET avcosim_adaptive_studies)
+  add_executable(adaptive_loop_bench adaptive_loop_bench.cpp)
+  target_link_libraries(adaptive_loop_bench PRIVATE avcosim_adaptive_studies)
+  add_dependencies(adaptive_loop_bench ThreeCartPlant_fmu DisturbanceSource_fmu FxlmsController_fmu
+                   FeedbackFxlmsController_fmu RlsFeedforwardController_fmu)
+endif()

@@ -1,12 +1,16 @@
 // Time per sample of each adaptive filter at the study's lengths (Annexes B and C): NLMS 800,
-// FxLMS 500, feedback FxLMS 800, RLS 70; path estimates of 900 taps as the study's NLMS
-// secondary-path estimate, coupling estimate of 800 taps. Figures are printed, not asserted.
+// FxLMS 500, feedback FxLMS 800, RLS 70, and the transform-domain modified forms at the lengths
+// the adaptive study gives them (640 feedforward with a 1600-tap coupling estimate, 800
+// feedback); path estimates of 900 taps as the study's NLMS secondary-path estimate, coupling
+// estimate of 800 taps. Figures are printed, not asserted.
 #include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/feedback_transform_domain_fxlms.hpp"
 #include "adaptive/fxlms.hpp"
 #include "adaptive/nlms.hpp"
 #include "adaptive/rls.hpp"
 #include "adaptive/rls_feedforward.hpp"
 #include "adaptive/tapped_delay_line.hpp"
+#include "adaptive/transform_domain_fxlms.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -73,6 +77,28 @@ static void BM_FeedbackFxLms(benchmark::State& state) {
     reportPerSample(state, controller.status() == FilterStatus::running);
 }
 BENCHMARK(BM_FeedbackFxLms)->Arg(800);
+
+static void BM_TransformDomainFxLmsWithCoupling(benchmark::State& state) {
+    // No plant answers the control here; leakage keeps the weights' random walk bounded.
+    TransformDomainFxLms filter({.length = std::size_t(state.range(0)), .stepSize = 0.01, .leakage = 0.99},
+                                pathEstimate(900), pathEstimate(1600));
+    Signal x, e;
+    for (auto _ : state) benchmark::DoNotOptimize(filter.step(x.next(), 1e-3 * e.next()));
+    reportPerSample(state, filter.status() == FilterStatus::running);
+}
+BENCHMARK(BM_TransformDomainFxLmsWithCoupling)->Arg(500)->Arg(640);
+
+static void BM_FeedbackTransformDomainFxLms(benchmark::State& state) {
+    FeedbackTransformDomainFxLms controller(
+        {.length = std::size_t(state.range(0)), .stepSize = 0.01, .leakage = 0.99}, pathEstimate(1600));
+    Signal e;
+    // The plant is the estimate itself (its prediction of the controls' effect is added to the
+    // residual), so the regenerated reference stays the noise instead of closing a loop.
+    for (auto _ : state)
+        benchmark::DoNotOptimize(controller.step(1e-3 * e.next() + controller.filter().controlContribution()));
+    reportPerSample(state, controller.status() == FilterStatus::running);
+}
+BENCHMARK(BM_FeedbackTransformDomainFxLms)->Arg(800);
 
 static void BM_Rls(benchmark::State& state) {
     const auto order = std::size_t(state.range(0));
