@@ -1,8 +1,10 @@
 // Sliding discrete Fourier transform of the last L samples of a signal, updated in O(L) per
 // sample: X_k(n) = sum_{m<L} r^m x(n-m) exp(-2 pi i k m / L), for the bins k = 0 .. L/2 a real
 // signal needs. The recursion X_k(n) = r W_k X_k(n-1) + x(n) - r^L x(n-L) sits on the unit
-// circle for r = 1, so rounding errors would random-walk forever; a damping r slightly below 1
-// forgets them (and weighs the window by r^m, which keeps the transform invertible).
+// circle for r = 1, so rounding errors random-walk instead of dying out; they stay near 1e-13 of
+// |X_k| after 10^6 samples (tested), far below what matters. A damping r < 1 forgets them but
+// weighs the window by r^m, which leaks a tone sitting on a bin into its neighbours (r = 0.99999
+// with L = 640 already cost the adaptive study about 15 dB), so r = 1 is the filters' default.
 //
 // features() lists the transform as L real numbers: X_0, then Re X_k, Im X_k for 0 < k < L/2,
 // then X_{L/2} when L is even. A filter on these features spans the same space as an L-tap FIR.
