@@ -18,13 +18,7 @@ namespace {
 // dynamic uncertainty weighted by 0.5 (s + 1)/(s + 10), performance WP (y + d) with integral-like
 // weight, control weight 0.1, measurement noise 0.01. Inputs [d, n, u], outputs [e1, e2, ym].
 UncertainSystem smallPlant() {
-    auto lag = [](const std::vector<double>& p) {
-        lti::StateSpace s = testing::makeSystem(Eigen::MatrixXd::Constant(1, 1, -p[0]), Eigen::MatrixXd::Ones(1, 1),
-                                                Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1));
-        s.inputs = {"up"};
-        s.outputs = {"g"};
-        return s;
-    };
+    auto lag = [](const std::vector<double>& p) { return testing::lag(p, "up", "g"); };
     const PulledOutParameters G = pullOutParameters(lag, {{"a", 1.0, 0.5, 1.5}});
     const std::vector<lti::StateSpace> blocks{
         G.system,

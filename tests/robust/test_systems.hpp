@@ -4,6 +4,8 @@
 #include "lti/state_space.hpp"
 
 #include <random>
+#include <string>
+#include <vector>
 
 namespace avcosim::robust::testing {
 
@@ -25,6 +27,15 @@ inline lti::StateSpace secondOrder(double wn, double zeta) {
     C << 1, 0;
     D << 0;
     return makeSystem(A, B, C, D);
+}
+
+// 1/(s + p[0]) with named signals: a model affine in one parameter.
+inline lti::StateSpace lag(const std::vector<double>& p, std::string input, std::string output) {
+    lti::StateSpace s = makeSystem(Eigen::MatrixXd::Constant(1, 1, -p[0]), Eigen::MatrixXd::Ones(1, 1),
+                                   Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1));
+    s.inputs = {std::move(input)};
+    s.outputs = {std::move(output)};
+    return s;
 }
 
 // A random stable system: A shifted so that its spectral abscissa is -margin.

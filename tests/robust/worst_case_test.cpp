@@ -21,13 +21,7 @@ using cd = std::complex<double>;
 
 // 1/(s + a) from w to g, a in [0.5, 1.5].
 PulledOutParameters firstOrderLag() {
-    auto model = [](const std::vector<double>& p) {
-        lti::StateSpace s = testing::makeSystem(Eigen::MatrixXd::Constant(1, 1, -p[0]), Eigen::MatrixXd::Ones(1, 1),
-                                                Eigen::MatrixXd::Ones(1, 1), Eigen::MatrixXd::Zero(1, 1));
-        s.inputs = {"w"};
-        s.outputs = {"g"};
-        return s;
-    };
+    auto model = [](const std::vector<double>& p) { return testing::lag(p, "w", "g"); };
     return pullOutParameters(model, {{"a", 1.0, 0.5, 1.5}});
 }
 
