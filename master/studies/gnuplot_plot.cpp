@@ -1,6 +1,6 @@
 #include "studies/gnuplot_plot.hpp"
 
-#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -34,10 +34,11 @@ std::optional<std::string> drawTimePlot(const TimePlot& plot) {
            << "set output " << quoted(plot.png.string()) << "\n"
            << "set datafile separator ','\n"
            << "set title " << quoted(plot.title) << "\n"
-           << "set xlabel 'time [s]'\nset ylabel " << quoted(plot.yLabel) << "\n"
-           << "set grid\nset key outside right\n"
-           << "set xrange [" << plot.from << ":" << plot.to << "]\n"
-           << "plot ";
+           << "set xlabel " << quoted(plot.xLabel) << "\nset ylabel " << quoted(plot.yLabel) << "\n"
+           << (plot.logX ? "set logscale x\n" : "") << (plot.logY ? "set logscale y\n" : "")
+           << "set grid\nset key outside right\n";
+    if (plot.from < plot.to) script << "set xrange [" << plot.from << ":" << plot.to << "]\n";
+    script << "plot ";
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
         const auto& s = plot.series[i];
         const int column = columnNumber(s.csv, s.column);
@@ -47,12 +48,12 @@ std::optional<std::string> drawTimePlot(const TimePlot& plot) {
     }
     script << "\n";
 
-    std::FILE* pipe = popen("gnuplot 2>/dev/null", "w");
-    if (!pipe) return "cannot start gnuplot";
-    const std::string text = script.str();
-    std::fwrite(text.data(), 1, text.size(), pipe);
-    const int status = pclose(pipe);
-    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) == 127) return "gnuplot is not installed";
+    auto scriptFile = plot.png;
+    scriptFile.replace_extension(".gp");
+    if (!(std::ofstream(scriptFile) << script.str())) return "cannot write " + scriptFile.string();
+    const int status = std::system(("gnuplot " + quoted(scriptFile.string()) + " 2>/dev/null").c_str());
+    if (status == -1 || !WIFEXITED(status)) return "cannot run gnuplot";
+    if (WEXITSTATUS(status) == 127) return "gnuplot is not installed";
     if (WEXITSTATUS(status) != 0) return "gnuplot failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
     return std::nullopt;
 }

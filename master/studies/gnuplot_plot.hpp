@@ -1,4 +1,5 @@
-// Time-series plots of CSV columns as PNG, drawn by piping a script to gnuplot.
+// Curves of CSV columns against the first column (time, or a frequency, an order...) as PNG,
+// drawn by a gnuplot script kept beside the PNG so that every plot can be redrawn from the files.
 #pragma once
 
 #include <filesystem>
@@ -9,7 +10,7 @@
 namespace avcosim::master {
 
 struct PlotSeries {
-    std::filesystem::path csv;  // written by CsvRecorder: first column is time
+    std::filesystem::path csv;  // first column is the abscissa (CsvRecorder writes time there)
     std::string column;
     std::string title;
 };
@@ -18,7 +19,9 @@ struct TimePlot {
     std::filesystem::path png;
     std::string title, yLabel;
     std::vector<PlotSeries> series;
-    double from = 0.0, to = 0.0;  // time window
+    double from = 0.0, to = 0.0;  // abscissa window; from >= to: the whole range of the data
+    std::string xLabel = "time [s]";
+    bool logX = false, logY = false;
 };
 
 // Draws the plot; returns the reason when it could not (gnuplot missing or failing, unknown

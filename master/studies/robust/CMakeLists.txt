@@ -5,7 +5,6 @@ add_library(avcosim_study_robust STATIC
   controller_robustness.cpp
   plant_realisation.cpp
   robust_loop_system.cpp
-  frequency_plot.cpp
   bode_comparison.cpp
   robust_study.cpp)
 target_include_directories(avcosim_study_robust PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,6 @@
 #include "bode_comparison.hpp"
 
-#include "frequency_plot.hpp"
+#include "studies/gnuplot_plot.hpp"
 #include "lti/frequency_response.hpp"
 #include "robust_problem/disturbance_loop.hpp"
 
@@ -43,10 +43,13 @@ std::vector<std::string> writeBodeComparison(const plant::Structure& structure,
 
     std::vector<std::string> plots;
     for (const auto& o : kOutputs) {
-        FrequencyPlot plot{csv, folder / ("bode_" + o + ".png"), "dist -> " + o + ": open vs closed loop (study model)",
-                           "frequency [rad/s]", "magnitude [dB]", {}};
-        for (const auto& [key, loop] : loops) plot.series.emplace_back(key + "_" + o, key);
-        const auto failure = drawFrequencyPlot(plot);
+        TimePlot plot{.png = folder / ("bode_" + o + ".png"),
+                      .title = "dist -> " + o + ": open vs closed loop (study model)",
+                      .yLabel = "magnitude [dB]",
+                      .xLabel = "frequency [rad/s]",
+                      .logX = true};
+        for (const auto& [key, loop] : loops) plot.series.push_back({csv, key + "_" + o, key});
+        const auto failure = drawTimePlot(plot);
         plots.push_back(failure ? plot.png.filename().string() + ": not drawn: " + *failure : plot.png.filename().string());
     }
     return plots;

@@ -2,7 +2,6 @@
 
 #include "bode_comparison.hpp"
 #include "controller_robustness.hpp"
-#include "frequency_plot.hpp"
 #include "robust_designs.hpp"
 #include "robust_loop_system.hpp"
 
@@ -241,17 +240,24 @@ void runRobustStudy(const std::filesystem::path& folder) {
     report.addParagraph(table);
     for (const auto& plot : writeBodeComparison(structure, designs.controllers, folder))
         report.addParagraph(plot.find("not drawn") == std::string::npos ? "![" + plot + "](" + plot + ")" : "Plot " + plot);
-    const auto curveFailure = drawFrequencyPlot({folder / "reduction_curve.csv", folder / "reduction_curve.png",
-                                                 "robust performance (mixed mu upper bound) vs order of the reduced mixed-mu controller",
-                                                 "controller order", "mu", {{"mu_mixed_upper", "mixed mu"}}, false, false});
+    const auto curveFailure = drawTimePlot(
+        {.png = folder / "reduction_curve.png",
+         .title = "robust performance (mixed mu upper bound) vs order of the reduced mixed-mu controller",
+         .yLabel = "mu",
+         .series = {{folder / "reduction_curve.csv", "mu_mixed_upper", "mixed mu"}},
+         .xLabel = "controller order"});
     report.addParagraph(curveFailure ? "Plot reduction_curve.png: not drawn: " + *curveFailure : "![reduction_curve.png](reduction_curve.png)");
     for (const auto& c : designs.controllers) {
         const auto png = "mu_" + c.key + ".png";
-        const auto failure = drawFrequencyPlot({folder / ("mu_" + c.key + ".csv"), folder / png, "mu over frequency, " + c.title,
-                                                "frequency [rad/s]", "mu",
-                                                {{"rp_mixed_upper", "RP mixed upper"}, {"rp_mixed_lower", "RP mixed lower"},
-                                                 {"rp_complex_upper", "RP complex upper"}, {"rs_mixed_upper", "RS mixed upper"},
-                                                 {"rs_springs8_upper", "RS 8 springs upper"}}});
+        TimePlot plot{.png = folder / png, .title = "mu over frequency, " + c.title, .yLabel = "mu",
+                      .xLabel = "frequency [rad/s]", .logX = true};
+        for (const auto& [column, legend] : {std::pair{"rp_mixed_upper", "RP mixed upper"},
+                                             {"rp_mixed_lower", "RP mixed lower"},
+                                             {"rp_complex_upper", "RP complex upper"},
+                                             {"rs_mixed_upper", "RS mixed upper"},
+                                             {"rs_springs8_upper", "RS 8 springs upper"}})
+            plot.series.push_back({folder / ("mu_" + c.key + ".csv"), column, legend});
+        const auto failure = drawTimePlot(plot);
         report.addParagraph(failure ? "Plot " + png + ": not drawn: " + *failure : "![" + png + "](" + png + ")");
     }
     for (const auto& [column, unit, label] : {std::tuple{kRobustX2, "x2 [m]", "x2"}, std::tuple{kRobustForce, "fs [N]", "fs"}})
