@@ -117,12 +117,3 @@ function(avcosim_pack_fmu id)
     VERBATIM)
   add_custom_target(${id}_fmu DEPENDS ${fmu})
 endfunction()
-
-# The avcosim executable runs the units packed in the build tree (its studies find them there):
-# building it builds them. Deferred to the end of the top-level folder, when both targets exist.
-function(avcosim_master_needs_fmus)
-  if(TARGET avcosim)
-    add_dependencies(avcosim fmus)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL avcosim_master_needs_fmus)

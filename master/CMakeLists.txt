@@ -1,7 +1,5 @@
 # The master: importer (FMU loading), system description (SSD), stepping, recording, studies, CLI.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/importer/CMakeLists.txt)
-  add_subdirectory(importer)
-endif()
+add_subdirectory(importer)
 
 # System description, time grid, orderings and CSV: no FMU involved, testable on their own.
 add_library(avcosim_master_base STATIC
@@ -27,36 +25,27 @@ add_library(avcosim_study_support STATIC
   studies/closed_loop_comparison.cpp)
 target_link_libraries(avcosim_study_support PUBLIC avcosim_master_base avcosim_lti avcosim_plant_model
                       avcosim_signal nlohmann_json::nlohmann_json)
-target_compile_definitions(avcosim_study_support PRIVATE
-  AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}"
-  AVCOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
+target_compile_definitions(avcosim_study_support PRIVATE AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}")
 
-if(TARGET avcosim_importer)
-  # Systems of loaded FMUs and their step loop.
-  add_library(avcosim_master STATIC
-    system/loaded_component.cpp
-    stepping/coupled_component.cpp
-    stepping/co_simulation.cpp
-    stepping/run_requests.cpp)
-  target_link_libraries(avcosim_master PUBLIC avcosim_master_base avcosim_importer)
+# Systems of loaded FMUs and their step loop.
+add_library(avcosim_master STATIC
+  system/loaded_component.cpp
+  stepping/coupled_component.cpp
+  stepping/co_simulation.cpp
+  stepping/run_requests.cpp)
+target_link_libraries(avcosim_master PUBLIC avcosim_master_base avcosim_importer)
 
-  add_library(avcosim_studies STATIC
-    studies/study_registry.cpp
-    studies/closed_loop_study.cpp)
-  target_link_libraries(avcosim_studies PUBLIC avcosim_master avcosim_study_support)
-  add_subdirectory(studies/adaptive)
-  if(TARGET avcosim_adaptive_studies)
-    target_link_libraries(avcosim_studies PUBLIC avcosim_adaptive_studies)
-  endif()
-  add_subdirectory(studies/robust)
-  if(TARGET avcosim_study_robust)
-    target_link_libraries(avcosim_studies PUBLIC avcosim_study_robust)
-  endif()
-  add_subdirectory(studies/comparison)
-  if(TARGET avcosim_comparison_study)
-    target_link_libraries(avcosim_studies PUBLIC avcosim_comparison_study)
-  endif()
+# Every study; each folder defines its library.
+add_subdirectory(studies/adaptive)
+add_subdirectory(studies/robust)
+add_subdirectory(studies/comparison)
+add_library(avcosim_studies STATIC
+  studies/study_registry.cpp
+  studies/closed_loop_study.cpp)
+target_link_libraries(avcosim_studies PUBLIC avcosim_master avcosim_study_support avcosim_adaptive_studies
+                      avcosim_study_robust avcosim_comparison_study)
 
-  add_executable(avcosim cli/main.cpp)
-  target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)
-endif()
+add_executable(avcosim cli/main.cpp)
+target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)
+# The studies run the units packed in the build tree: building avcosim builds them.
+add_dependencies(avcosim fmus)
