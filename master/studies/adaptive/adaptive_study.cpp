@@ -215,8 +215,8 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
         }
         if (!psd.empty())
             report.addPlot({c.key + "_psd.png",
-                            c.title + ": Welch PSD of am2, open vs closed (horizontal axis: frequency in Hz, 0-100)",
-                            "PSD [dB re (m/s2)^2/Hz]", psd, 0.0, 100.0});
+                            c.title + ": Welch PSD of am2, open vs closed",
+                            "PSD [dB re (m/s2)^2/Hz]", psd, 0.0, 100.0, "frequency [Hz]"});
         ++noiseSeed;
     }
 

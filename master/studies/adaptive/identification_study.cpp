@@ -115,8 +115,8 @@ void runIdentificationStudy(const std::filesystem::path& folder) {
             magnitudeSeries.push_back({path.key + "_magnitude.csv", "L" + std::to_string(length) + "_db",
                                        "NLMS, L = " + std::to_string(length)});
         report.addPlot({path.key + "_magnitude.png",
-                        "magnitude response, " + path.title + " (horizontal axis: frequency in Hz, 0-400)",
-                        "|H| [dB]", magnitudeSeries, 0.0, 400.0});
+                        "magnitude response, " + path.title,
+                        "|H| [dB]", magnitudeSeries, 0.0, 400.0, "frequency [Hz]"});
     }
 
     report.addParagraph(

@@ -236,8 +236,8 @@ void runComparisonStudy(const std::filesystem::path& folder) {
                                      psdColumns);
         report.addPlot({dist.key + "_psd.png",
                         dist.key + ": PSD of am2, " + format(kWindow.from, "%g") + "-" + format(kWindow.to, "%g") +
-                            " s (horizontal axis: frequency, Hz)",
-                        "PSD [dB re (m/s2)^2/Hz]", psdSeries, 0.0, 200.0});
+                            " s",
+                        "PSD [dB re (m/s2)^2/Hz]", psdSeries, 0.0, 200.0, "frequency [Hz]"});
         report.addPlot({dist.key + "_am2.png", dist.key + ": residual am2, open vs closed", "am2 [m/s2]",
                         residualSeries, 0.0, kStopTime});
     }
