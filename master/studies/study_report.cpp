@@ -49,14 +49,17 @@ void StudyReport::write() const {
     auto md = openForWriting(folder_ / "report.md");
     md << "# " << title_ << "\n\n";
     for (const auto& p : paragraphs_) md << p << "\n\n";
-    md << "| figure | value | unit | what | from (CSV, time window) |\n|---|---:|---|---|---|\n";
-    for (const auto& f : figures_) {
-        std::string sources;
-        for (const auto& s : f.sources) sources += (sources.empty() ? "" : ", ") + s;
-        md << "| `" << f.name << "` | " << shortNumber(f.value) << " | " << f.unit << " | " << f.description
-           << " | " << sources << ", " << shortNumber(f.from) << "–" << shortNumber(f.to) << " s |\n";
+    // A study that writes its figures in its own tables (and metrics.json) gets no empty table here.
+    if (!figures_.empty()) {
+        md << "| figure | value | unit | what | from (CSV, time window) |\n|---|---:|---|---|---|\n";
+        for (const auto& f : figures_) {
+            std::string sources;
+            for (const auto& s : f.sources) sources += (sources.empty() ? "" : ", ") + s;
+            md << "| `" << f.name << "` | " << shortNumber(f.value) << " | " << f.unit << " | " << f.description
+               << " | " << sources << ", " << shortNumber(f.from) << "–" << shortNumber(f.to) << " s |\n";
+        }
+        md << "\n";
     }
-    md << "\n";
     for (const auto& p : plots_) md << "![" << p << "](" << p << ")\n\n";
     for (const auto& failure : plotFailures_) md << "Plot " << failure << "\n\n";
 }
