@@ -1,14 +1,21 @@
 // Speed of the robust numerics on the nominal generalized plant of the robust study (11 states:
 // three carts, actuator, disturbance colouring and the three performance weights).
+#include "lti/frequency_response.hpp"
 #include "lti/interconnect.hpp"
 #include "lti/sum_block.hpp"
 #include "lti/transfer_function.hpp"
+#include "robust/dk_iteration.hpp"
 #include "robust/hinf_synthesis.hpp"
+#include "robust/model_reduction.hpp"
 #include "robust/mu_analysis.hpp"
+#include "robust/robust_margins.hpp"
+#include "robust/stability.hpp"
+#include "robust/uncertain_system.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -38,10 +45,9 @@ lti::StateSpace threeCarts(double k, double b) {
     return p;
 }
 
-lti::StateSpace nominalGeneralizedPlant() {
-    const std::vector<lti::StateSpace> blocks{
-        threeCarts(2.0, 0.01),
-        lti::tf({50}, {1, 50}, "u", "fs"),
+// The weights and sums shared by the nominal and the uncertain generalized plants.
+std::vector<lti::StateSpace> weightsAndSensors() {
+    return {
         lti::tf({0.25}, {1, 0.25}, "dist", "ds"),
         lti::tf({15, 15 * 50}, {1, 500}, "u", "e1"),
         lti::tf({1 / 0.28, 0.15 / 0.28}, {1, 16}, "am2", "e2"),
@@ -51,7 +57,46 @@ lti::StateSpace nominalGeneralizedPlant() {
         lti::sumblk("m1 = am2 + nu1"),
         lti::sumblk("m2 = am3 + nu2"),
     };
+}
+
+lti::StateSpace nominalGeneralizedPlant() {
+    std::vector<lti::StateSpace> blocks = weightsAndSensors();
+    blocks.push_back(threeCarts(2.0, 0.01));
+    blocks.push_back(lti::tf({50}, {1, 50}, "u", "fs"));
     return lti::connect(blocks, {"dist", "noise1", "noise2", "u"}, {"e1", "e2", "e3", "m1", "m2"});
+}
+
+// A smaller uncertainty set than the study's: k in [1.5, 2.5] (b fixed at 0.01), the actuator
+// uncertainty ActNom (1 + Wunc unc) with |unc| <= 0.35 and the delay cover fs = fa (1 + Wunmod
+// deltaT) with |deltaT| <= 0.4.
+robust::UncertainSystem uncertainGeneralizedPlant() {
+    const robust::PulledOutParameters carts =
+        robust::pullOutParameters([](const std::vector<double>& p) { return threeCarts(p[0], 0.01); }, {{"k", 2.0, 1.5, 2.5}});
+    const double c = std::sqrt(5.0 / 0.84);  // makeweight(0.4, 2, 1.5): |W(2j)| = 1
+    std::vector<lti::StateSpace> blocks = weightsAndSensors();
+    blocks.push_back(carts.system);
+    blocks.push_back(lti::sumblk("v = u + wu"));
+    blocks.push_back(lti::tf({1.5, 0.4 * c}, {1, c}, "unc_in1", "wu"));
+    blocks.push_back(lti::sumblk("unc_out1 = u"));
+    blocks.push_back(lti::tf({50}, {1, 50}, "v", "fa"));
+    blocks.push_back(lti::sumblk("deltaT_out1 = fa"));
+    blocks.push_back(lti::tf({2.1, 0}, {1, 40}, "deltaT_in1", "wt"));
+    blocks.push_back(lti::sumblk("fs = fa + wt"));
+    std::vector<std::string> inputs, outputs;
+    for (int i = 1; i <= carts.parameters.front().size; ++i) {
+        inputs.push_back(robust::deltaInputName("k", i));
+        outputs.push_back(robust::deltaOutputName("k", i));
+    }
+    for (const std::string name : {"unc", "deltaT"}) {
+        inputs.push_back(name + "_in1");
+        outputs.push_back(name + "_out1");
+    }
+    inputs.insert(inputs.end(), {"dist", "noise1", "noise2", "u"});
+    outputs.insert(outputs.end(), {"e1", "e2", "e3", "m1", "m2"});
+    auto elements = carts.parameters;
+    elements.push_back(robust::complexBlock("unc", 1, 0.35));
+    elements.push_back(robust::complexBlock("deltaT", 1, 0.4));
+    return robust::UncertainSystem(lti::connect(blocks, inputs, outputs), elements);
 }
 
 void HinfSynthesisOfTheNominalPlant(benchmark::State& state) {
@@ -87,6 +132,42 @@ void MuUpperBoundSweep100(benchmark::State& state) {
     state.counters["mu_peak"] = peak;
 }
 BENCHMARK(MuUpperBoundSweep100)->Arg(0)->Arg(1)->ArgNames({"with_lower"})->Unit(benchmark::kMillisecond);
+
+// The whole DK iteration on the uncertain plant (60 frequencies, D-scales up to order 2), then the
+// balanced-truncation curve of the best mixed-mu controller. Each run prints its log.
+void DkIterationOnTheUncertainPlant(benchmark::State& state) {
+    const robust::UncertainSystem P = uncertainGeneralizedPlant();
+    robust::DkOptions options;
+    options.frequencies = lti::logspace(-2, 3, 60);
+    options.maxIterations = 4;
+    options.maxScalingOrder = 2;
+    robust::DkResult dk;
+    for (auto _ : state) {
+        dk = robust::dkIteration(P, 2, 1, options);
+    }
+    std::printf("uncertain plant: %ld states, %ld Delta channels; stop: %s\n", static_cast<long>(P.lft().states()),
+                static_cast<long>(P.deltaChannels()), dk.stopReason.c_str());
+    for (const auto& e : dk.log)
+        std::printf("  iteration %d: mu %.4f at %.3g rad/s, mixed %.4f, gamma %.4f, order %d, D fit %.3f decade, %.2f s\n",
+                    e.iteration, e.muPeak, e.muPeakFrequency, e.mixedMuPeak, e.gamma, e.controllerOrder,
+                    e.scalingFitError, e.seconds);
+    const int order = static_cast<int>(dk.bestMixedController.states());
+    for (int r = order; r >= 1; r -= std::max(1, order / 6)) {
+        const lti::StateSpace K = robust::reduceOrder(dk.bestMixedController, r);
+        const robust::UncertainSystem closed = P.closeLoop(K, 2, 1);
+        if (robust::spectralAbscissa(closed.lft().A) >= 0.0) {
+            std::printf("  reduced to %d: nominal loop unstable\n", r);
+            continue;
+        }
+        std::printf("  reduced to %d: mixed mu %.4f\n", r,
+                    robust::robustPerformance(closed, options.frequencies, robust::RealParameters::AsReal, false).peakUpper);
+    }
+    state.counters["mu_complex"] = dk.mu;
+    state.counters["mu_mixed"] = dk.bestMixedMu;
+    state.counters["order"] = static_cast<double>(dk.controller.states());
+    state.counters["iterations"] = static_cast<double>(dk.log.size());
+}
+BENCHMARK(DkIterationOnTheUncertainPlant)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -66,13 +66,12 @@ public:
             started = Clock::now();
             std::vector<int> orders;
             double fitError = 0.0;
-            const lti::StateSpace scaled = scaledPlant(step.complexMu, orders, fitError);
             HinfOptions hinf = options_.hinf;
             hinf.initialGamma = std::max(step.complexMu.peakUpper, hinf.minGamma * 10.0);
             try {
-                step = kStep(scaled, hinf);
+                step = kStep(scaledPlant(step.complexMu, orders, fitError), hinf);
             } catch (const std::exception& e) {
-                result.stopReason = std::string("K-step ") + std::to_string(iteration) + " failed: " + e.what();
+                result.stopReason = "D-K step " + std::to_string(iteration) + " failed: " + e.what();
                 return result;
             }
             const double previousBest = result.mu;

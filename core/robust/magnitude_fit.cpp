@@ -62,9 +62,33 @@ void evaluate(const Model& model, const VectorXd& theta, const VectorXd& w, cons
     }
 }
 
-// Levenberg-Marquardt on the sum of squared log errors; ln-coefficients kept within a range that
-// cannot overflow.
-VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const VectorXd& w, const VectorXd& logTarget, double bound) {
+// Box for the ln-coefficients: corners (sqrt(a0), a1 / 2zeta, z, p) within a decade of the grid and
+// damping ratios within [0.01, 100], so that nothing is extrapolated far beyond the data (a D-scale
+// with a huge high-frequency gain would ruin the conditioning of the scaled plant).
+struct Box {
+    VectorXd lower, upper;
+};
+
+Box cornerBox(const Model& model, const VectorXd& w) {
+    const double positiveMin = (w.array() > 0.0).any() ? (w.array() > 0.0).select(w, w.maxCoeff()).minCoeff() : 1.0;
+    const double lo = std::log(positiveMin / 10.0), hi = std::log(std::max(w.maxCoeff(), positiveMin) * 10.0);
+    Box box{VectorXd::Constant(model.size(), -50.0), VectorXd::Constant(model.size(), 50.0)};
+    for (int s = 0; s < model.sections; ++s)
+        for (const Index at : {Index(1 + 4 * s), Index(3 + 4 * s)}) {
+            box.lower(at) = std::log(2.0 * 0.01) + lo;  // a1 = 2 zeta wn
+            box.upper(at) = std::log(2.0 * 100.0) + hi;
+            box.lower(at + 1) = 2.0 * lo;  // a0 = wn^2
+            box.upper(at + 1) = 2.0 * hi;
+        }
+    if (model.firstOrder) {
+        box.lower.tail(2).setConstant(lo);
+        box.upper.tail(2).setConstant(hi);
+    }
+    return box;
+}
+
+// Levenberg-Marquardt on the sum of squared log errors, projected on the box.
+VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const VectorXd& w, const VectorXd& logTarget, const Box& box) {
     VectorXd r;
     Eigen::MatrixXd J;
     evaluate(model, theta, w, logTarget, r, J);
@@ -75,7 +99,7 @@ VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const VectorXd& 
         Eigen::MatrixXd damped = H;
         damped.diagonal() += lambda * (H.diagonal().array() + 1e-12).matrix();
         VectorXd trial = theta - damped.ldlt().solve(g);
-        trial.tail(trial.size() - 1) = trial.tail(trial.size() - 1).cwiseMax(-bound).cwiseMin(bound);
+        trial = trial.cwiseMax(box.lower).cwiseMin(box.upper);
         VectorXd rt;
         Eigen::MatrixXd Jt;
         evaluate(model, trial, w, logTarget, rt, Jt);
@@ -151,14 +175,14 @@ MagnitudeFit fitMagnitude(const std::vector<double>& frequencies, const std::vec
         logTarget(k) = std::log(magnitudes[k]);
     }
     const Model model{order / 2, order % 2 == 1};
-    // Corners may sit three decades beyond the grid, no further.
-    const double bound = 2.0 * (std::abs(std::log(std::max(w.maxCoeff(), 1e-6))) + std::log(1e3)) + 10.0;
+    const Box box = cornerBox(model, w);
     std::mt19937 rng(12345);
     VectorXd best;
     double bestCost = std::numeric_limits<double>::infinity();
     for (const double zeta : {0.7, 0.2, 1.5}) {
         for (const double jitter : {0.3, 1.0}) {
-            VectorXd theta = levenbergMarquardt(model, start(model, w, logTarget.mean(), zeta, jitter, rng), w, logTarget, bound);
+            const VectorXd initial = start(model, w, logTarget.mean(), zeta, jitter, rng).cwiseMax(box.lower).cwiseMin(box.upper);
+            VectorXd theta = levenbergMarquardt(model, initial, w, logTarget, box);
             VectorXd r;
             Eigen::MatrixXd J;
             evaluate(model, theta, w, logTarget, r, J);

@@ -17,7 +17,8 @@ struct MagnitudeFit {
 
 // d(s) = g * prod of sections (s^2 + a1 s + a0)/(s^2 + b1 s + b0), plus one (s + z)/(s + p) when
 // the order is odd, every coefficient kept positive (a second-order polynomial is Hurwitz iff its
-// coefficients are), fitted by Levenberg-Marquardt on the log-magnitude from several starts.
+// coefficients are), fitted by Levenberg-Marquardt on the log-magnitude from several starts, with
+// every corner frequency kept within a decade of the grid and damping ratios in [0.01, 100].
 // Throws std::invalid_argument for mismatched or empty data, non-positive or non-finite
 // magnitudes or frequencies, or a negative order.
 MagnitudeFit fitMagnitude(const std::vector<double>& frequencies, const std::vector<double>& magnitudes, int order);
