@@ -55,8 +55,11 @@ void StudyReport::write() const {
         for (const auto& f : figures_) {
             std::string sources;
             for (const auto& s : f.sources) sources += (sources.empty() ? "" : ", ") + s;
+            // A figure of a design (no recorded run behind it) has no CSV and no time window.
+            const std::string origin = sources.empty() ? std::string("–")
+                                                       : sources + ", " + shortNumber(f.from) + "–" + shortNumber(f.to) + " s";
             md << "| `" << f.name << "` | " << shortNumber(f.value) << " | " << f.unit << " | " << f.description
-               << " | " << sources << ", " << shortNumber(f.from) << "–" << shortNumber(f.to) << " s |\n";
+               << " | " << origin << " |\n";
         }
         md << "\n";
     }
