@@ -9,7 +9,6 @@
 #include "model/linear_models.hpp"
 #include "model/structure_loader.hpp"
 
-#include <cstdio>
 
 namespace avcosim::master {
 
@@ -27,12 +26,6 @@ constexpr double kMeasurementNoiseIntensity = 1e-4;
 // Wdist = 0.25 / (s + 0.25) on unit white noise, as the robust study colours its disturbance.
 constexpr double kColouringGain = 0.25;
 constexpr double kColouringPole = 0.25;
-
-std::string text(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
-}
 
 Eigen::Index outputIndex(const lti::StateSpace& sys, const std::string& name) {
     for (std::size_t i = 0; i < sys.outputs.size(); ++i)
@@ -73,8 +66,8 @@ void writeClosedLoopSystem(const ClosedLoopDesign& design, const ClosedLoopRun& 
          {{"d", C::Output, real}},
          {{"kind", SsdType::String, "coloured_noise"},
           {"seed", SsdType::Integer, std::to_string(run.seed)},
-          {"filterGain", real, text(kColouringGain)},
-          {"filterPole", real, text(kColouringPole)}}});
+          {"filterGain", real, parameterText(kColouringGain)},
+          {"filterPole", real, parameterText(kColouringPole)}}});
     system.components.push_back({"plant",
                                  packedFmu("ThreeCartPlant").string(),
                                  {{"u", C::Input, real}, {"d", C::Input, real}, {"am2", C::Output, real},
@@ -88,7 +81,7 @@ void writeClosedLoopSystem(const ClosedLoopDesign& design, const ClosedLoopRun& 
                                  packedFmu("LtiController").string(),
                                  {{"y1", C::Input, real}, {"y2", C::Input, real}, {"u1", C::Output, real}},
                                  {{"controllerFile", SsdType::String, design.controllerFile.string()},
-                                  {"enableTime", real, text(enableTime)}}});
+                                  {"enableTime", real, parameterText(enableTime)}}});
     system.connections = {{"disturbance", "d", "plant", "d"},
                           {"plant", "am2", "controller", "y1"},
                           {"plant", "am3", "controller", "y2"},

@@ -4,7 +4,6 @@
 
 #include <tinyxml2.h>
 
-#include <cstdio>
 #include <string>
 
 namespace avcosim::master {
@@ -22,12 +21,6 @@ const char* kindName(ConnectorKind kind) {
         case ConnectorKind::Inout: return "inout";
     }
     return "input";
-}
-
-std::string fullPrecision(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
 }
 
 XMLElement* add(XMLElement* parent, const std::string& name) {
@@ -95,8 +88,8 @@ void writeSystemDescription(const SystemDescription& system, const std::filesyst
     const auto& experiment = system.defaultExperiment;
     if (experiment.startTime || experiment.stopTime) {
         XMLElement* e = add(root, "ssd:DefaultExperiment");
-        if (experiment.startTime) e->SetAttribute("startTime", fullPrecision(*experiment.startTime).c_str());
-        if (experiment.stopTime) e->SetAttribute("stopTime", fullPrecision(*experiment.stopTime).c_str());
+        if (experiment.startTime) e->SetAttribute("startTime", parameterText(*experiment.startTime).c_str());
+        if (experiment.stopTime) e->SetAttribute("stopTime", parameterText(*experiment.stopTime).c_str());
     }
     if (doc.SaveFile(ssdFile.c_str()) != tinyxml2::XML_SUCCESS)
         throw SsdError(ssdFile.string() + ": cannot write: " + doc.ErrorStr());

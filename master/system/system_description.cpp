@@ -1,6 +1,14 @@
 #include "system/system_description.hpp"
 
+#include <cstdio>
+
 namespace avcosim::master {
+
+std::string parameterText(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+}
 
 std::string ssdTypeName(SsdType type) {
     switch (type) {

@@ -29,6 +29,9 @@ struct SsdParameter {
     std::string value;
 };
 
+// A Real parameter value as SSD text, at full precision so that it reads back exactly.
+std::string parameterText(double value);
+
 struct SsdComponent {
     std::string name;
     std::string source;  // as written: a path relative to the .ssd's folder, or absolute

@@ -143,20 +143,20 @@ ControllerUnit controllerUnit(const ControlCase& c, const std::string& secondary
                               double enableTime) {
     const auto real = SsdType::Real;
     std::vector<SsdParameter> p{{"secondaryPathFile", SsdType::String, secondaryFile},
-                                {"enableTime", real, exactText(enableTime)}};
+                                {"enableTime", real, parameterText(enableTime)}};
     if (c.kind == ControllerKind::rls) {
         p.push_back({"order", SsdType::Integer, std::to_string(c.length)});
-        p.push_back({"forgettingFactor", real, exactText(c.forgettingFactor)});
-        p.push_back({"initialInverseCovariance", real, exactText(c.initialInverseCovariance)});
+        p.push_back({"forgettingFactor", real, parameterText(c.forgettingFactor)});
+        p.push_back({"initialInverseCovariance", real, parameterText(c.initialInverseCovariance)});
         if (c.compensateCoupling) p.push_back({"couplingPathFile", SsdType::String, couplingFile});
         return {"RlsFeedforwardController", std::move(p), true};
     }
     p.push_back({"length", SsdType::Integer, std::to_string(c.length)});
-    p.push_back({"stepSize", real, exactText(c.stepSize)});
+    p.push_back({"stepSize", real, parameterText(c.stepSize)});
     if (c.transformDomain) {
         p.push_back({"transformDomain", SsdType::Boolean, "true"});
-        p.push_back({"powerWindow", real, exactText(kPowerWindow)});
-        p.push_back({"regularisation", real, exactText(kBinRegularisation)});
+        p.push_back({"powerWindow", real, parameterText(kPowerWindow)});
+        p.push_back({"regularisation", real, parameterText(kBinRegularisation)});
     } else {
         p.push_back({"normalised", SsdType::Boolean, "true"});
         p.push_back({"regularisation", real, "1e-06"});

@@ -25,7 +25,7 @@ std::size_t sampleCount(const LoopTiming& timing) { return std::size_t(std::llro
 
 std::string numberList(const std::vector<double>& values) {
     std::string text;
-    for (const double v : values) text += (text.empty() ? "" : ",") + exactText(v);
+    for (const double v : values) text += (text.empty() ? "" : ",") + parameterText(v);
     return text;
 }
 

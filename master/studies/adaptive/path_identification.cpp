@@ -24,8 +24,8 @@ IdentifiedPath identifyPath(const std::filesystem::path& folder, const PlantPath
     system.components.push_back(adaptivePlant(settings.seed + 1000));
     std::vector<SsdParameter> parameters{
         {"length", SsdType::Integer, std::to_string(settings.length)},
-        {"stepSize", real, exactText(settings.stepSize)},
-        {"excitationStd", real, exactText(settings.excitationStd)},
+        {"stepSize", real, parameterText(settings.stepSize)},
+        {"excitationStd", real, parameterText(settings.excitationStd)},
         {"seed", SsdType::Integer, std::to_string(settings.seed)},
         {"estimateFile", SsdType::String, (folder / result.estimateFile).string()}};
     if (!trueFile.empty()) parameters.push_back({"trueResponseFile", SsdType::String, (folder / trueFile).string()});

@@ -2,15 +2,8 @@
 
 #include "studies/fmu_locator.hpp"
 
-#include <cstdio>
 
 namespace avcosim::master::adaptive_study {
-
-std::string exactText(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    return buffer;
-}
 
 SsdComponent adaptivePlant(std::int64_t noiseSeed) {
     using C = ConnectorKind;
@@ -19,7 +12,7 @@ SsdComponent adaptivePlant(std::int64_t noiseSeed) {
             packedFmu("ThreeCartPlant").string(),
             {{"u", C::Input, real}, {"d", C::Input, real}, {"am1", C::Output, real}, {"am2", C::Output, real}},
             {{"structure", SsdType::String, "adaptive_study"},
-             {"sensorNoiseStd", real, exactText(kSensorNoiseStd)},
+             {"sensorNoiseStd", real, parameterText(kSensorNoiseStd)},
              {"noiseSeed", SsdType::Integer, std::to_string(noiseSeed)}}};
 }
 

@@ -1,5 +1,4 @@
-// Pieces of the SSP systems the two adaptive studies run: the adaptive-study plant unit and
-// numbers written for parameter values.
+// Pieces of the SSP systems the two adaptive studies run: the adaptive-study plant unit.
 #pragma once
 
 #include "system/system_description.hpp"
@@ -11,9 +10,6 @@ namespace avcosim::master::adaptive_study {
 
 // Accelerometer noise of the adaptive-study plant (std, m/s^2), as the study's sigman.
 inline constexpr double kSensorNoiseStd = 1e-3;
-
-// Full precision, so that a value read back from the .ssd is the value meant.
-std::string exactText(double value);
 
 // The ThreeCartPlant unit named "plant", structure adaptive_study (exact ZOH integration, the
 // plant being linear), accelerometer noise kSensorNoiseStd from noiseSeed; connectors u, d, am1, am2.

@@ -27,7 +27,7 @@ ComparedController robustController(const std::string& controllerFile, double en
             "H-infinity (LtiController)",
             controllerComponent("LtiController",
                                 {{"controllerFile", SsdType::String, controllerFile},
-                                 {"enableTime", SsdType::Real, adaptive_study::exactText(enableTime)}},
+                                 {"enableTime", SsdType::Real, parameterText(enableTime)}},
                                 measurements, "u1"),
             measurements,
             "u1"};

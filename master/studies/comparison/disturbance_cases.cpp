@@ -23,7 +23,7 @@ std::vector<double> uniform(std::size_t count, double from, double to, std::uint
 
 std::string numberList(const std::vector<double>& values) {
     std::string text;
-    for (const double v : values) text += (text.empty() ? "" : ",") + adaptive_study::exactText(v);
+    for (const double v : values) text += (text.empty() ? "" : ",") + parameterText(v);
     return text;
 }
 
@@ -81,10 +81,10 @@ DisturbanceCase nonPeriodicDisturbance(std::uint64_t seed, double forceRms, doub
             "non-periodic (coloured noise 8/(s+10))",
             false,
             disturbanceUnit({{"kind", SsdType::String, "coloured_noise"},
-                             {"noiseStd", SsdType::Real, adaptive_study::exactText(white)},
+                             {"noiseStd", SsdType::Real, parameterText(white)},
                              {"seed", SsdType::Integer, std::to_string(seed)},
-                             {"filterGain", SsdType::Real, adaptive_study::exactText(kColouringGain)},
-                             {"filterPole", SsdType::Real, adaptive_study::exactText(kColouringPole)}}),
+                             {"filterGain", SsdType::Real, parameterText(kColouringGain)},
+                             {"filterPole", SsdType::Real, parameterText(kColouringPole)}}),
             forceRms,
             text};
 }

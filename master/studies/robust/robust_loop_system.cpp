@@ -3,17 +3,10 @@
 #include "studies/fmu_locator.hpp"
 #include "system/ssd_writer.hpp"
 
-#include <cstdio>
 
 namespace avcosim::master {
 
 namespace {
-
-std::string exact(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
-}
 
 // Steps the delay buffer must span at the finest step the study uses (h = 0.01 s), with margin.
 constexpr int kDelayBufferSteps = 16;
@@ -35,14 +28,14 @@ void writeRobustLoopSystem(const RobustLoopRun& run, const std::filesystem::path
                                   {"filterPole", real, "0.25"}}});
 
     std::vector<SsdParameter> plant{{"structure", SsdType::String, "robust_study"},
-                                    {"actuatorGain", real, exact(run.plant.actuatorGain)},
-                                    {"actuatorPole", real, exact(run.plant.actuatorPole)},
-                                    {"inputDelay", real, exact(run.plant.inputDelay)},
+                                    {"actuatorGain", real, parameterText(run.plant.actuatorGain)},
+                                    {"actuatorPole", real, parameterText(run.plant.actuatorPole)},
+                                    {"inputDelay", real, parameterText(run.plant.inputDelay)},
                                     {"delayBufferLength", SsdType::Integer, std::to_string(kDelayBufferSteps)}};
     for (std::size_t i = 0; i < run.plant.stiffness.size(); ++i)
-        plant.push_back({"k" + std::to_string(i + 1), real, exact(run.plant.stiffness[i])});
+        plant.push_back({"k" + std::to_string(i + 1), real, parameterText(run.plant.stiffness[i])});
     for (std::size_t i = 0; i < run.plant.damping.size(); ++i)
-        plant.push_back({"b" + std::to_string(i + 1), real, exact(run.plant.damping[i])});
+        plant.push_back({"b" + std::to_string(i + 1), real, parameterText(run.plant.damping[i])});
     system.components.push_back({"plant",
                                  packedFmu("ThreeCartPlant").string(),
                                  {{"u", C::Input, real}, {"d", C::Input, real}, {"am2", C::Output, real},
@@ -50,7 +43,7 @@ void writeRobustLoopSystem(const RobustLoopRun& run, const std::filesystem::path
                                  std::move(plant)});
 
     std::vector<SsdParameter> controller{
-        {"enableTime", real, exact(run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0)}};
+        {"enableTime", real, parameterText(run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0)}};
     if (run.controllerFile) controller.push_back({"controllerFile", SsdType::String, run.controllerFile->string()});
     system.components.push_back({"controller",
                                  packedFmu(run.controllerUnit).string(),
