@@ -22,6 +22,7 @@ add_library(avcosim_study_support STATIC
   studies/gnuplot_plot.cpp
   studies/study_report.cpp
   studies/closed_loop_setup.cpp
+  studies/plant_controller_loop.cpp
   studies/closed_loop_comparison.cpp)
 target_link_libraries(avcosim_study_support PUBLIC avcosim_master_base avcosim_lti avcosim_plant_model
                       avcosim_signal nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 #include "studies/closed_loop_setup.hpp"
 
 #include "studies/fmu_locator.hpp"
+#include "studies/plant_controller_loop.hpp"
 #include "system/ssd_writer.hpp"
 
 #include "lti/interconnect.hpp"
@@ -75,17 +76,13 @@ void writeClosedLoopSystem(const ClosedLoopDesign& design, const ClosedLoopRun& 
                                  {{"structure", SsdType::String, "robust_study"},
                                   // The monolithic solution has no sensor noise: neither may the plant.
                                   {"sensorNoiseStd", real, "0"}}});
-    // Disabled: the enable time lies beyond the stop time, so the controller outputs 0 throughout.
-    const double enableTime = run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0;
+    const double enableTime = run.controllerEnabled ? 0.0 : disabledEnableTime(run.stopTime);
     system.components.push_back({"controller",
                                  packedFmu("LtiController").string(),
                                  {{"y1", C::Input, real}, {"y2", C::Input, real}, {"u1", C::Output, real}},
                                  {{"controllerFile", SsdType::String, design.controllerFile.string()},
                                   {"enableTime", real, parameterText(enableTime)}}});
-    system.connections = {{"disturbance", "d", "plant", "d"},
-                          {"plant", "am2", "controller", "y1"},
-                          {"plant", "am3", "controller", "y2"},
-                          {"controller", "u1", "plant", "u"}};
+    system.connections = plantControllerConnections();
     system.defaultExperiment = {0.0, run.stopTime};
     writeSystemDescription(system, ssdFile);
 }

@@ -1,6 +1,7 @@
 #include "robust_loop_system.hpp"
 
 #include "studies/fmu_locator.hpp"
+#include "studies/plant_controller_loop.hpp"
 #include "system/ssd_writer.hpp"
 
 
@@ -43,17 +44,14 @@ void writeRobustLoopSystem(const RobustLoopRun& run, const std::filesystem::path
                                  std::move(plant)});
 
     std::vector<SsdParameter> controller{
-        {"enableTime", real, parameterText(run.controllerEnabled ? 0.0 : 2.0 * run.stopTime + 1.0)}};
+        {"enableTime", real, parameterText(run.controllerEnabled ? 0.0 : disabledEnableTime(run.stopTime))}};
     if (run.controllerFile) controller.push_back({"controllerFile", SsdType::String, run.controllerFile->string()});
     system.components.push_back({"controller",
                                  packedFmu(run.controllerUnit).string(),
                                  {{"y1", C::Input, real}, {"y2", C::Input, real}, {"u1", C::Output, real}},
                                  std::move(controller)});
 
-    system.connections = {{"disturbance", "d", "plant", "d"},
-                          {"plant", "am2", "controller", "y1"},
-                          {"plant", "am3", "controller", "y2"},
-                          {"controller", "u1", "plant", "u"}};
+    system.connections = plantControllerConnections();
     system.defaultExperiment = {0.0, run.stopTime};
     writeSystemDescription(system, ssdFile);
 }
