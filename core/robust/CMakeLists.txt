@@ -2,6 +2,7 @@
 add_library(avcosim_robust STATIC
   slicot.cpp
   stability.cpp
+  state_balancing.cpp
   frequency_response.cpp
   peak_gain.cpp
   central_controller.cpp

@@ -6,6 +6,7 @@
 #include "robust_margins.hpp"
 #include "stability.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -38,6 +39,33 @@ lti::StateSpace diagonalScaling(const std::vector<lti::StateSpace>& scales, Inde
     return s;
 }
 
+// Beyond the grid the D-scales are unknown; the fit holds them at their end values over this many
+// decades on either side, so that no fitted corner or resonance outside the grid scales the plant
+// where nothing constrains it (the K-step's norm counts every frequency, not only the grid's).
+constexpr double kHeldDecades = 2.0;
+constexpr int kHeldPointsPerDecade = 10;
+constexpr double kHeldWeight = 0.1;
+// Weight of a grid point in the D fit: (mu / peak mu) to this power.
+constexpr double kWeightExponent = 2.0;
+
+struct FitGrid {
+    std::vector<double> frequencies;
+    std::size_t below = 0, above = 0;  // held points before and after the grid's own
+};
+
+FitGrid fitGrid(const std::vector<double>& grid) {
+    const auto [lo, hi] = std::minmax_element(grid.begin(), grid.end());
+    FitGrid fit;
+    const int held = static_cast<int>(kHeldDecades * kHeldPointsPerDecade);
+    if (*lo > 0.0)
+        for (int i = held; i >= 1; --i) fit.frequencies.push_back(*lo * std::pow(10.0, -double(i) / kHeldPointsPerDecade));
+    fit.below = fit.frequencies.size();
+    fit.frequencies.insert(fit.frequencies.end(), grid.begin(), grid.end());
+    for (int i = 1; i <= held; ++i) fit.frequencies.push_back(*hi * std::pow(10.0, double(i) / kHeldPointsPerDecade));
+    fit.above = static_cast<std::size_t>(held);
+    return fit;
+}
+
 // What one K-step gives: the controller and its unscaled closed loop, analysed.
 struct Step {
     lti::StateSpace controller;
@@ -53,6 +81,9 @@ public:
         : plant_(plant), ny_(nMeasurements), nu_(nControls), options_(options),
           cover_(complexCover(plant.blockStructure())) {
         if (options.frequencies.empty()) throw std::invalid_argument("dkIteration: no frequencies");
+        if (!std::is_sorted(options.frequencies.begin(), options.frequencies.end()))
+            throw std::invalid_argument("dkIteration: the frequencies must be in increasing order");
+        fitGrid_ = fitGrid(options.frequencies);
         if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0))
             throw std::invalid_argument("dkIteration: inconsistent options");
     }
@@ -114,8 +145,10 @@ private:
                     throw std::runtime_error("dkIteration: the mu upper bound returned a non-positive D-scale");
                 magnitudes.push_back(ratio);
             }
-            const MagnitudeFit fit = fitMagnitudeUpToOrder(options_.frequencies, magnitudes, options_.maxScalingOrder,
-                                                           options_.scalingFitTolerance);
+            magnitudes.insert(magnitudes.begin(), fitGrid_.below, magnitudes.front());
+            magnitudes.insert(magnitudes.end(), fitGrid_.above, magnitudes.back());
+            const MagnitudeFit fit = fitMagnitudeUpToOrder(fitGrid_.frequencies, magnitudes, options_.maxScalingOrder,
+                                                           options_.scalingFitTolerance, fitWeights(mu));
             orders.push_back(fit.order);
             fitError = std::max(fitError, fit.maxLog10Error);
             for (int i = 0; i < cover_[b].size; ++i) {
@@ -130,6 +163,15 @@ private:
         scaled.inputs = P.inputs;
         scaled.outputs = P.outputs;
         return scaled;
+    }
+
+    // The fit matters where mu is close to its peak (the next K-step is limited there); elsewhere a
+    // rougher D leaves margin. The held points beyond the grid only keep the fit flat.
+    std::vector<double> fitWeights(const MuAnalysis& mu) const {
+        std::vector<double> weights(fitGrid_.below, kHeldWeight);
+        for (const auto& point : mu.points) weights.push_back(std::pow(point.upper / mu.peakUpper, kWeightExponent));
+        weights.insert(weights.end(), fitGrid_.above, kHeldWeight);
+        return weights;
     }
 
     void record(DkResult& result, int iteration, const Step& step, std::vector<int> orders, double fitError,
@@ -163,6 +205,7 @@ private:
     int ny_, nu_;
     const DkOptions& options_;
     BlockStructure cover_;
+    FitGrid fitGrid_;
 };
 
 }  // namespace

@@ -8,6 +8,15 @@
 
 namespace avcosim::robust {
 
+namespace {
+
+std::domain_error poleAt(double omega) {
+    return std::domain_error("FrequencyResponse: j*" + std::to_string(omega) +
+                             " is a pole of the system to working precision");
+}
+
+}  // namespace
+
 FrequencyResponse::FrequencyResponse(const lti::StateSpace& sys) {
     requireContinuous(sys, "FrequencyResponse");
     if (!sys.A.allFinite() || !sys.B.allFinite() || !sys.C.allFinite() || !sys.D.allFinite())
@@ -44,12 +53,13 @@ Eigen::MatrixXcd FrequencyResponse::at(double omega) const {
         M.row(k + 1).tail(n - k) -= factor * M.row(k).tail(n - k);
         X.row(k + 1) -= factor * X.row(k);
     }
-    const double scale = std::max(1.0, H_.cwiseAbs().maxCoeff() + std::abs(omega));
+    // Only an exactly zero pivot or an overflowing solution counts as a pole: a threshold relative
+    // to the largest entry of H wrongly rejects slow stable poles of badly scaled systems (a
+    // D-scaled plant has entries from 1e-6 to 1e8), whose responses are large but accurate.
     for (Eigen::Index k = 0; k < n; ++k)
-        if (std::abs(M(k, k)) <= 1e-14 * scale)
-            throw std::domain_error("FrequencyResponse: j*" + std::to_string(omega) +
-                                    " is a pole of the system to working precision");
+        if (M(k, k) == 0.0) throw poleAt(omega);
     M.triangularView<Eigen::Upper>().solveInPlace(X);
+    if (!X.allFinite()) throw poleAt(omega);
     return Cq_.cast<std::complex<double>>() * X + D_.cast<std::complex<double>>();
 }
 

@@ -4,6 +4,7 @@
 #include "lti/interconnect.hpp"
 #include "peak_gain.hpp"
 #include "stability.hpp"
+#include "state_balancing.hpp"
 
 #include <cmath>
 #include <limits>
@@ -108,8 +109,8 @@ HinfResult hinfSynthesis(const lti::StateSpace& plant, int nMeasurements, int nC
         !(options.maxGamma > options.minGamma) || !(options.minGamma > 0.0) || !(options.normTolerance >= 0.0))
         throw std::invalid_argument("hinfSynthesis: inconsistent options");
     HinfResult result;
-    const lti::StateSpace P =
-        regularize(plant, partitionPlant(plant, nMeasurements, nControls), options.regularization, result.regularization);
+    const lti::StateSpace P = balancedStates(
+        regularize(plant, partitionPlant(plant, nMeasurements, nControls), options.regularization, result.regularization));
 
     // A level is achieved when the central controller exists and its closed loop passes both checks.
     auto attempt = [&](double gamma) -> std::optional<Verified> {

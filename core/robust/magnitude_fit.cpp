@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -16,8 +17,9 @@ namespace {
 using Eigen::Index;
 using Eigen::VectorXd;
 
-// Parameters: theta(0) = ln g, then per second-order section ln(a1, a0, b1, b0), then for an odd
-// order ln(z, p). Everything positive by construction.
+// Parameters: theta(0) = ln g, then per second-order section ln(zeta, omega) of its numerator and
+// of its denominator (s^2 + 2 zeta omega s + omega^2), then for an odd order ln(z, p). Everything
+// positive by construction, and damping and corner bounded directly.
 struct Model {
     int sections = 0;
     bool firstOrder = false;
@@ -32,9 +34,25 @@ double quadraticLogMagnitude(double c1, double c0, double w, double& dc1, double
     return 0.5 * std::log(q);
 }
 
-// Residuals r_k = ln |d(j w_k)| - ln m_k and their Jacobian.
-void evaluate(const Model& model, const VectorXd& theta, const VectorXd& w, const VectorXd& logTarget, VectorXd& r,
-              Eigen::MatrixXd& J) {
+// ln |s^2 + 2 zeta omega s + omega^2| at s = j w, and its derivatives with respect to ln zeta and
+// ln omega.
+double sectionLogMagnitude(double lnZeta, double lnOmega, double w, double& dZeta, double& dOmega) {
+    const double omega = std::exp(lnOmega);
+    double d1, d0;
+    const double value = quadraticLogMagnitude(2.0 * std::exp(lnZeta) * omega, omega * omega, w, d1, d0);
+    dZeta = d1;
+    dOmega = d1 + 2.0 * d0;
+    return value;
+}
+
+// The data fitted: frequencies, ln of the magnitudes, and the weight of each point.
+struct Data {
+    VectorXd w, logTarget, weight;
+};
+
+// Weighted residuals r_k = weight_k (ln |d(j w_k)| - ln m_k) and their Jacobian.
+void evaluate(const Model& model, const VectorXd& theta, const Data& data, VectorXd& r, Eigen::MatrixXd& J) {
+    const VectorXd& w = data.w;
     const Index n = w.size();
     r.resize(n);
     J.setZero(n, model.size());
@@ -44,10 +62,10 @@ void evaluate(const Model& model, const VectorXd& theta, const VectorXd& w, cons
         for (int s = 0; s < model.sections; ++s) {
             const Index at = 1 + 4 * s;
             double d1, d0;
-            value += quadraticLogMagnitude(std::exp(theta(at)), std::exp(theta(at + 1)), w(k), d1, d0);
+            value += sectionLogMagnitude(theta(at), theta(at + 1), w(k), d1, d0);
             J(k, at) = d1;
             J(k, at + 1) = d0;
-            value -= quadraticLogMagnitude(std::exp(theta(at + 2)), std::exp(theta(at + 3)), w(k), d1, d0);
+            value -= sectionLogMagnitude(theta(at + 2), theta(at + 3), w(k), d1, d0);
             J(k, at + 2) = -d1;
             J(k, at + 3) = -d0;
         }
@@ -58,13 +76,16 @@ void evaluate(const Model& model, const VectorXd& theta, const VectorXd& w, cons
             J(k, at) = z * z / (w(k) * w(k) + z * z);
             J(k, at + 1) = -p * p / (w(k) * w(k) + p * p);
         }
-        r(k) = value - logTarget(k);
+        r(k) = data.weight(k) * (value - data.logTarget(k));
+        J.row(k) *= data.weight(k);
     }
 }
 
-// Box for the ln-coefficients: corners (sqrt(a0), a1 / 2zeta, z, p) within a decade of the grid and
-// damping ratios within [0.01, 100], so that nothing is extrapolated far beyond the data (a D-scale
-// with a huge high-frequency gain would ruin the conditioning of the scaled plant).
+// Box for the parameters: corners within a decade of the grid and damping ratios within [0.1, 100],
+// so that nothing is extrapolated far beyond the data and no narrow resonance or notch falls
+// between grid points (a D-scale with a huge gain there would ruin the scaled plant).
+constexpr double kMinDamping = 0.1, kMaxDamping = 100.0;
+
 struct Box {
     VectorXd lower, upper;
 };
@@ -75,10 +96,10 @@ Box cornerBox(const Model& model, const VectorXd& w) {
     Box box{VectorXd::Constant(model.size(), -50.0), VectorXd::Constant(model.size(), 50.0)};
     for (int s = 0; s < model.sections; ++s)
         for (const Index at : {Index(1 + 4 * s), Index(3 + 4 * s)}) {
-            box.lower(at) = std::log(2.0 * 0.01) + lo;  // a1 = 2 zeta wn
-            box.upper(at) = std::log(2.0 * 100.0) + hi;
-            box.lower(at + 1) = 2.0 * lo;  // a0 = wn^2
-            box.upper(at + 1) = 2.0 * hi;
+            box.lower(at) = std::log(kMinDamping);
+            box.upper(at) = std::log(kMaxDamping);
+            box.lower(at + 1) = lo;
+            box.upper(at + 1) = hi;
         }
     if (model.firstOrder) {
         box.lower.tail(2).setConstant(lo);
@@ -88,10 +109,10 @@ Box cornerBox(const Model& model, const VectorXd& w) {
 }
 
 // Levenberg-Marquardt on the sum of squared log errors, projected on the box.
-VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const VectorXd& w, const VectorXd& logTarget, const Box& box) {
+VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const Data& data, const Box& box) {
     VectorXd r;
     Eigen::MatrixXd J;
-    evaluate(model, theta, w, logTarget, r, J);
+    evaluate(model, theta, data, r, J);
     double cost = r.squaredNorm(), lambda = 1e-3;
     for (int it = 0; it < 300 && lambda < 1e12; ++it) {
         const Eigen::MatrixXd H = J.transpose() * J;
@@ -102,7 +123,7 @@ VectorXd levenbergMarquardt(const Model& model, VectorXd theta, const VectorXd& 
         trial = trial.cwiseMax(box.lower).cwiseMin(box.upper);
         VectorXd rt;
         Eigen::MatrixXd Jt;
-        evaluate(model, trial, w, logTarget, rt, Jt);
+        evaluate(model, trial, data, rt, Jt);
         const double trialCost = rt.squaredNorm();
         if (std::isfinite(trialCost) && trialCost < cost) {
             const bool converged = cost - trialCost < 1e-14 * (1.0 + cost);
@@ -131,8 +152,8 @@ VectorXd start(const Model& model, const VectorXd& w, double meanLog, double zet
         const double lnW = lo + (hi - lo) * (c + 1.0) / (corners + 1.0);
         if (c < model.sections) {
             const Index at = 1 + 4 * c;
-            theta(at) = theta(at + 2) = std::log(2.0 * zeta) + lnW;
-            theta(at + 1) = theta(at + 3) = 2.0 * lnW;
+            theta(at) = theta(at + 2) = std::log(zeta);
+            theta(at + 1) = theta(at + 3) = lnW;
             for (int j = 0; j < 4; ++j) theta(at + j) += normal(rng);
         } else {
             const Index at = 1 + 4 * model.sections;
@@ -147,8 +168,11 @@ lti::StateSpace realize(const Model& model, const VectorXd& theta) {
     lti::StateSpace d = lti::staticGain(Eigen::MatrixXd::Constant(1, 1, std::exp(theta(0))));
     for (int s = 0; s < model.sections; ++s) {
         const Index at = 1 + 4 * s;
-        d = lti::series(d, lti::tf({1.0, std::exp(theta(at)), std::exp(theta(at + 1))},
-                                   {1.0, std::exp(theta(at + 2)), std::exp(theta(at + 3))}));
+        auto quadratic = [&](Index i) {
+            const double omega = std::exp(theta(i + 1));
+            return std::vector<double>{1.0, 2.0 * std::exp(theta(i)) * omega, omega * omega};
+        };
+        d = lti::series(d, lti::tf(quadratic(at), quadratic(at + 2)));
     }
     if (model.firstOrder) {
         const Index at = 1 + 4 * model.sections;
@@ -159,57 +183,108 @@ lti::StateSpace realize(const Model& model, const VectorXd& theta) {
     return d;
 }
 
-}  // namespace
+// theta of `model` extended by one neutral section (zeros equal to poles) at `omega`: the
+// lower-order fit as the starting point of the next order of the same parity.
+VectorXd withNeutralSection(const Model& lower, const VectorXd& theta, double omega) {
+    VectorXd extended(lower.size() + 4);
+    const Index sectionsEnd = 1 + 4 * lower.sections;
+    extended.head(sectionsEnd) = theta.head(sectionsEnd);
+    extended.segment(sectionsEnd, 4) << std::log(0.7), std::log(omega), std::log(0.7), std::log(omega);
+    if (lower.firstOrder) extended.tail(2) = theta.tail(2);
+    return extended;
+}
 
-MagnitudeFit fitMagnitude(const std::vector<double>& frequencies, const std::vector<double>& magnitudes, int order) {
+Data checkedData(const std::vector<double>& frequencies, const std::vector<double>& magnitudes,
+                 const std::vector<double>& weights, int order) {
     if (frequencies.empty() || frequencies.size() != magnitudes.size())
         throw std::invalid_argument("fitMagnitude: needs as many magnitudes as frequencies, at least one");
+    if (!weights.empty() && weights.size() != frequencies.size())
+        throw std::invalid_argument("fitMagnitude: needs as many weights as frequencies, or none");
     if (order < 0) throw std::invalid_argument("fitMagnitude: negative order");
     const Index n = static_cast<Index>(frequencies.size());
-    VectorXd w(n), logTarget(n);
+    Data data{VectorXd(n), VectorXd(n), VectorXd::Ones(n)};
     for (Index k = 0; k < n; ++k) {
         if (!(frequencies[k] >= 0.0) || !std::isfinite(frequencies[k]) || !(magnitudes[k] > 0.0) ||
             !std::isfinite(magnitudes[k]))
             throw std::invalid_argument("fitMagnitude: frequencies must be finite and >= 0, magnitudes finite and > 0");
-        w(k) = frequencies[k];
-        logTarget(k) = std::log(magnitudes[k]);
+        data.w(k) = frequencies[k];
+        data.logTarget(k) = std::log(magnitudes[k]);
+        if (!weights.empty()) data.weight(k) = weights[k];
     }
-    const Model model{order / 2, order % 2 == 1};
-    const Box box = cornerBox(model, w);
+    if (!(data.weight.array() >= 0.0).all() || !data.weight.allFinite() || !(data.weight.maxCoeff() > 0.0))
+        throw std::invalid_argument("fitMagnitude: weights must be finite, >= 0 and not all zero");
+    data.weight /= data.weight.maxCoeff();
+    return data;
+}
+
+struct Fitted {
+    VectorXd theta;
+    VectorXd residuals;
+};
+
+// The best of the standard starts and `warmStart` (when given).
+Fitted fitFromStarts(const Model& model, const Data& data, const VectorXd* warmStart) {
+    const Box box = cornerBox(model, data.w);
     std::mt19937 rng(12345);
-    VectorXd best;
-    double bestCost = std::numeric_limits<double>::infinity();
+    std::vector<VectorXd> starts;
+    const double meanLog = data.weight.dot(data.logTarget) / data.weight.sum();
     for (const double zeta : {0.7, 0.2, 1.5}) {
-        for (const double jitter : {0.3, 1.0}) {
-            const VectorXd initial = start(model, w, logTarget.mean(), zeta, jitter, rng).cwiseMax(box.lower).cwiseMin(box.upper);
-            VectorXd theta = levenbergMarquardt(model, initial, w, logTarget, box);
-            VectorXd r;
-            Eigen::MatrixXd J;
-            evaluate(model, theta, w, logTarget, r, J);
-            if (r.squaredNorm() < bestCost) {
-                bestCost = r.squaredNorm();
-                best = theta;
-            }
-        }
-        if (order == 0) break;
+        for (const double jitter : {0.3, 1.0}) starts.push_back(start(model, data.w, meanLog, zeta, jitter, rng));
+        if (model.size() == 1) break;
     }
-    VectorXd r;
-    Eigen::MatrixXd J;
-    evaluate(model, best, w, logTarget, r, J);
+    if (warmStart) starts.push_back(*warmStart);
+    Fitted best;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (const VectorXd& initial : starts) {
+        VectorXd theta = levenbergMarquardt(model, initial.cwiseMax(box.lower).cwiseMin(box.upper), data, box);
+        VectorXd r;
+        Eigen::MatrixXd J;
+        evaluate(model, theta, data, r, J);
+        if (r.squaredNorm() < bestCost) {
+            bestCost = r.squaredNorm();
+            best = {std::move(theta), std::move(r)};
+        }
+    }
+    return best;
+}
+
+MagnitudeFit result(const Model& model, const Fitted& fitted) {
     MagnitudeFit fit;
-    fit.system = realize(model, best);
-    fit.order = order;
-    fit.maxLog10Error = r.cwiseAbs().maxCoeff() / std::log(10.0);
-    fit.rmsLog10Error = std::sqrt(r.squaredNorm() / n) / std::log(10.0);
+    fit.system = realize(model, fitted.theta);
+    fit.order = 2 * model.sections + (model.firstOrder ? 1 : 0);
+    fit.maxLog10Error = fitted.residuals.cwiseAbs().maxCoeff() / std::log(10.0);
+    fit.rmsLog10Error = std::sqrt(fitted.residuals.squaredNorm() / fitted.residuals.size()) / std::log(10.0);
     return fit;
 }
 
+}  // namespace
+
+MagnitudeFit fitMagnitude(const std::vector<double>& frequencies, const std::vector<double>& magnitudes, int order,
+                          const std::vector<double>& weights) {
+    const Data data = checkedData(frequencies, magnitudes, weights, order);
+    const Model model{order / 2, order % 2 == 1};
+    return result(model, fitFromStarts(model, data, nullptr));
+}
+
 MagnitudeFit fitMagnitudeUpToOrder(const std::vector<double>& frequencies, const std::vector<double>& magnitudes,
-                                   int maxOrder, double tolerance) {
+                                   int maxOrder, double tolerance, const std::vector<double>& weights) {
     if (maxOrder < 0) throw std::invalid_argument("fitMagnitudeUpToOrder: negative maximum order");
+    const Data data = checkedData(frequencies, magnitudes, weights, 0);
+    // Each order starts also from the fit two orders below plus a section where that fit is worst,
+    // so that a higher order never fits worse than a lower one of the same parity.
+    std::vector<Fitted> byOrder;
     MagnitudeFit best;
     for (int order = 0; order <= maxOrder; ++order) {
-        MagnitudeFit fit = fitMagnitude(frequencies, magnitudes, order);
+        const Model model{order / 2, order % 2 == 1};
+        std::optional<VectorXd> warm;
+        if (order >= 2) {
+            const Fitted& lower = byOrder[order - 2];
+            Index worst = 0;
+            lower.residuals.cwiseAbs().maxCoeff(&worst);
+            warm = withNeutralSection(Model{(order - 2) / 2, order % 2 == 1}, lower.theta, std::max(data.w(worst), 1e-6));
+        }
+        byOrder.push_back(fitFromStarts(model, data, warm ? &*warm : nullptr));
+        MagnitudeFit fit = result(model, byOrder.back());
         if (order == 0 || fit.maxLog10Error < best.maxLog10Error) best = std::move(fit);
         if (best.maxLog10Error <= tolerance) break;
     }

@@ -86,6 +86,9 @@ void ab09md_(const char* dico, const char* job, const char* equil, const char* o
              double* c, const Int* ldc, Int* ns, double* hsv, const double* tol, Int* iwork, double* dwork,
              const Int* ldwork, Int* iwarn, Int* info, Length, Length, Length, Length);
 
+void tb01id_(const char* job, const Int* n, const Int* m, const Int* p, double* maxred, double* a, const Int* lda,
+             double* b, const Int* ldb, double* c, const Int* ldc, double* scale, Int* info, Length);
+
 void ab13md_(const char* fact, const Int* n, std::complex<double>* z, const Int* ldz, const Int* m,
              const Int* nblock, const Int* itype, double* x, double* bound, double* d, double* g,
              Int* iwork, double* dwork, const Int* ldwork, std::complex<double>* zwork,

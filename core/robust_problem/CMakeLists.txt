@@ -10,6 +10,8 @@ add_library(avcosim_robust_problem STATIC
   hinf_design.cpp
   analysis_grid.cpp
   disturbance_loop.cpp
-  sampled_stability.cpp)
+  sampled_stability.cpp
+  order_reduction.cpp
+  robust_designs.cpp)
 target_include_directories(avcosim_robust_problem PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust_problem PUBLIC avcosim_lti avcosim_robust avcosim_plant_model)

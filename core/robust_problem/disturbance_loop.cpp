@@ -1,5 +1,7 @@
 #include "robust_problem/disturbance_loop.hpp"
 
+#include "model/linear_models.hpp"
+
 #include "lti/interconnect.hpp"
 #include "robust_problem/cart_model.hpp"
 #include "robust_problem/study_weights.hpp"
@@ -14,6 +16,15 @@ lti::StateSpace disturbanceLoop(const plant::Structure& structure, const std::op
         return lti::connect(blocks, {"dist"}, outputs);
     }
     return lti::selectSignals(lti::connect(blocks, {"dist", "u"}, outputs), outputs, {"dist"});
+}
+
+lti::StateSpace physicalDisturbanceLoop(const plant::Structure& structure, const lti::StateSpace& controller) {
+    lti::StateSpace plant = plant::plantModel(structure);
+    for (auto& name : plant.outputs) {
+        if (name == "a2") name = "am2";
+        if (name == "a3") name = "am3";
+    }
+    return lti::connect({plant, controller}, {"d"}, {"x2", "am2", "am3", "fs"});
 }
 
 }  // namespace avcosim::robust_problem

@@ -12,4 +12,9 @@ namespace avcosim::robust_problem {
 // controller: am2, am3 -> u (namedForThePlant); none: the open loop (u = 0).
 lti::StateSpace disturbanceLoop(const plant::Structure& structure, const std::optional<lti::StateSpace>& controller);
 
+// The same loop on the plant unit's linear model (plant::plantModel): its accelerations carry the
+// direct force terms the design model leaves out, so the actuator force reaches am3. Inputs: the
+// disturbance force d; outputs x2, am2, am3, fs.
+lti::StateSpace physicalDisturbanceLoop(const plant::Structure& structure, const lti::StateSpace& controller);
+
 }  // namespace avcosim::robust_problem

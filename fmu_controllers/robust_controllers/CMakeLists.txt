@@ -7,14 +7,40 @@ target_link_libraries(avcosim-robust-design PRIVATE avcosim_robust_problem CLI11
 set(structure ${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf)
 set(design_dir ${CMAKE_CURRENT_BINARY_DIR}/designs)
 add_custom_command(OUTPUT ${design_dir}/hinf.json
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${design_dir}
-  COMMAND avcosim-robust-design --structure ${structure} --design hinf --output ${design_dir}/hinf.json
+  COMMAND avcosim-robust-design --structure ${structure} --design hinf --output-dir ${design_dir}
   DEPENDS avcosim-robust-design ${structure}
   COMMENT "Designing the H-infinity controller of the robust study"
   VERBATIM)
+# One DK iteration gives the three mu designs.
+add_custom_command(OUTPUT ${design_dir}/mu_complex.json ${design_dir}/mu_mixed.json ${design_dir}/reduced.json
+  COMMAND avcosim-robust-design --structure ${structure} --design mu --output-dir ${design_dir}
+  DEPENDS avcosim-robust-design ${structure}
+  COMMENT "Designing the mu controllers of the robust study (DK iteration, order reduction)"
+  VERBATIM)
+# The three units share that one run: a target of their own makes it run once, not once per unit.
+add_custom_target(robust_mu_designs
+  DEPENDS ${design_dir}/mu_complex.json ${design_dir}/mu_mixed.json ${design_dir}/reduced.json)
 
 add_lti_controller_fmu(HinfController
   GUID "{3f1b7c52-9a64-4e0d-8d2b-6c5e1a7f0b93}"
   DESCRIPTION "Nominal H-infinity controller of the robust study (am2, am3 -> u), exact over each communication step"
   CONTROLLER_FILE hinf.json
   RESOURCES ${design_dir}/hinf.json)
+add_lti_controller_fmu(MuController
+  GUID "{b7d2e0a4-5c31-4f8e-9a6b-2e4c8d1f7a05}"
+  DESCRIPTION "Complex mu controller of the robust study by DK iteration (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE mu_complex.json
+  RESOURCES ${design_dir}/mu_complex.json
+  RESOURCE_DEPENDS robust_mu_designs)
+add_lti_controller_fmu(MixedMuController
+  GUID "{4e9a1c6d-0b83-47f2-a5d9-8c3f6e2b1d70}"
+  DESCRIPTION "DK controller of lowest mixed mu in the robust study (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE mu_mixed.json
+  RESOURCES ${design_dir}/mu_mixed.json
+  RESOURCE_DEPENDS robust_mu_designs)
+add_lti_controller_fmu(MixedMuReducedController
+  GUID "{d05f3b82-7e1a-4c69-b4e0-1a9d5c7f3e28}"
+  DESCRIPTION "Balanced truncation of the mixed mu controller of the robust study (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE reduced.json
+  RESOURCES ${design_dir}/reduced.json
+  RESOURCE_DEPENDS robust_mu_designs)

@@ -5,16 +5,23 @@ target_compile_definitions(robust_problem_test PRIVATE
   ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf")
 add_test(NAME robust_study.problem COMMAND robust_problem_test)
 
+# The sampled plants are closed with the H-infinity design and with the packed mu designs.
 add_executable(robust_sampling_test sampled_robustness_test.cpp)
 target_link_libraries(robust_sampling_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_sampling_test PRIVATE
-  ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf")
+  ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
+  ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
+add_dependencies(robust_sampling_test robust_mu_designs)
 add_test(NAME robust_study.sampling COMMAND robust_sampling_test)
 
 # The designed controller unit against the plant unit, through the master.
-if(TARGET avcosim_study_robust AND TARGET HinfController_fmu)
+if(TARGET avcosim_study_robust AND TARGET MixedMuReducedController_fmu)
   add_executable(robust_corners_test corners_cosimulation_test.cpp)
   target_link_libraries(robust_corners_test PRIVATE avcosim_study_robust GTest::gtest_main)
-  add_dependencies(robust_corners_test HinfController_fmu ThreeCartPlant_fmu DisturbanceSource_fmu)
+  target_compile_definitions(robust_corners_test PRIVATE
+    ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
+    ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
+  add_dependencies(robust_corners_test HinfController_fmu MuController_fmu MixedMuController_fmu
+                   MixedMuReducedController_fmu ThreeCartPlant_fmu DisturbanceSource_fmu)
   add_test(NAME robust_study.corners COMMAND robust_corners_test)
 endif()

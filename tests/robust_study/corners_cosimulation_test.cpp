@@ -1,14 +1,23 @@
 // The four corners of (k, b) co-simulated through the packed units (DisturbanceSource,
-// ThreeCartPlant, HinfController): the loop stays stable and x2 bounded over 100 s at h = 0.01 s.
+// ThreeCartPlant and each packed controller of the study), 100 s at h = 0.01 s, against what the
+// linear loop of the plant unit's own model predicts: where that loop is stable, x2 stays bounded
+// and below the open loop's RMS; where it is unstable, the co-simulation diverges too.
+#include "lti/stability.hpp"
+#include "lti/state_space_json.hpp"
 #include "recorder/csv_table.hpp"
 #include "robust_loop_system.hpp"
+#include "robust_problem/disturbance_loop.hpp"
+#include "robust_problem/real_parameter.hpp"
 #include "stepping/run_requests.hpp"
 #include "studies/closed_loop_comparison.hpp"
+#include "study_structure.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
 
 namespace avcosim::master {
 namespace {
@@ -17,31 +26,56 @@ struct Corner {
     double k, b;
 };
 
-class CornerCosimulation : public ::testing::TestWithParam<Corner> {};
+struct PackedController {
+    const char* unit;
+    const char* design;  // its resource, as avcosim-robust-design wrote it
+};
 
-TEST_P(CornerCosimulation, StaysStableWithBoundedX2) {
-    const Corner c = GetParam();
-    RobustLoopRun run{"HinfController", std::nullopt, true, {}, 100.0};
+// Largest real part of the poles of the linear loop: plant unit's model at (k, b) and the controller.
+double physicalLoopAbscissa(const PackedController& controller, const Corner& c) {
+    plant::Structure structure = robust_problem::testing::robustStudyStructure();
+    const auto parameters = robust_problem::studyParameters();
+    parameters[0].apply(structure, c.k);
+    parameters[1].apply(structure, c.b);
+    const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + controller.design + ".json");
+    return lti::poles(robust_problem::physicalDisturbanceLoop(structure, K)).real().maxCoeff();
+}
+
+class CornerCosimulation : public ::testing::TestWithParam<std::tuple<PackedController, Corner>> {};
+
+TEST_P(CornerCosimulation, AgreesWithTheLinearLoop) {
+    const auto& [controller, c] = GetParam();
+    RobustLoopRun run{controller.unit, std::nullopt, true, {}, 100.0};
     run.plant.stiffness.assign(4, c.k);
     run.plant.damping.assign(4, c.b);
     const auto dir = std::filesystem::path(::testing::TempDir()) /
-                     ("robust_corner_" + std::to_string(c.k) + "_" + std::to_string(c.b));
+                     ("robust_corner_" + std::string(controller.unit) + "_" + std::to_string(c.k) + "_" + std::to_string(c.b));
     std::filesystem::create_directories(dir);
     writeRobustLoopSystem(run, dir / "loop.ssd");
-    runSystemFile(dir / "loop.ssd", {{std::nullopt, 100.0, 0.01}, Algorithm::Jacobi, {}, dir / "loop.csv"});
-    const CsvTable table = CsvTable::read(dir / "loop.csv");
-    const auto& x2 = table.column(kRobustX2);
-    ASSERT_TRUE(std::all_of(x2.begin(), x2.end(), [](double v) { return std::isfinite(v); }));
-    const double early = windowedRms(table, kRobustX2, 10.0, 55.0), late = windowedRms(table, kRobustX2, 55.0, 100.0);
-    // Open loop the nominal plant reaches an RMS of about 0.033 m; an unstable loop grows without bound.
-    EXPECT_LT(late, 0.03) << "k = " << c.k << ", b = " << c.b;
-    EXPECT_LT(late, 3.0 * early) << "x2 grows: k = " << c.k << ", b = " << c.b;
-    EXPECT_LT(*std::max_element(x2.begin(), x2.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }), 0.1);
+    const RunRequest request{{std::nullopt, 100.0, 0.01}, Algorithm::Jacobi, {}, dir / "loop.csv"};
+    const std::string where = std::string(controller.unit) + ": k = " + std::to_string(c.k) + ", b = " + std::to_string(c.b);
+    if (physicalLoopAbscissa(controller, c) > 0.0) {
+        EXPECT_THROW(runSystemFile(dir / "loop.ssd", request), std::runtime_error) << where << ": unstable loop ran to the end";
+    } else {
+        runSystemFile(dir / "loop.ssd", request);
+        const CsvTable table = CsvTable::read(dir / "loop.csv");
+        const auto& x2 = table.column(kRobustX2);
+        ASSERT_TRUE(std::all_of(x2.begin(), x2.end(), [](double v) { return std::isfinite(v); }));
+        const double early = windowedRms(table, kRobustX2, 10.0, 55.0), late = windowedRms(table, kRobustX2, 55.0, 100.0);
+        // Open loop the nominal plant reaches an RMS of about 0.033 m.
+        EXPECT_LT(late, 0.03) << where;
+        EXPECT_LT(late, 3.0 * early) << "x2 grows: " << where;
+        EXPECT_LT(*std::max_element(x2.begin(), x2.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }), 0.1);
+    }
     std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(KAndBRange, CornerCosimulation,
-                         ::testing::Values(Corner{1.5, 0.008}, Corner{1.5, 0.012}, Corner{2.5, 0.008}, Corner{2.5, 0.012}));
+INSTANTIATE_TEST_SUITE_P(
+    KAndBRange, CornerCosimulation,
+    ::testing::Combine(::testing::Values(PackedController{"HinfController", "hinf"}, PackedController{"MuController", "mu_complex"},
+                                         PackedController{"MixedMuController", "mu_mixed"},
+                                         PackedController{"MixedMuReducedController", "reduced"}),
+                       ::testing::Values(Corner{1.5, 0.008}, Corner{1.5, 0.012}, Corner{2.5, 0.008}, Corner{2.5, 0.012})));
 
 }  // namespace
 }  // namespace avcosim::master

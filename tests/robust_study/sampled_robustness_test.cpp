@@ -1,7 +1,9 @@
-// Robust stability of the H-infinity design (the design this study has until a mu controller is
-// available) checked against sampled plants: with k and b tied as the study ties them, every
-// sample is stable, as the mu lower bound below 1 allows; with the four springs and dampers
-// independent the lower bound certifies a destabilising perturbation, and samples find them.
+// Robust stability checked against sampled plants. The H-infinity design: with k and b tied as the
+// study ties them, every sample is stable, as the mu lower bound below 1 allows; with the four
+// springs and dampers independent the lower bound certifies a destabilising perturbation, and
+// samples find them. The packed mu designs (built by avcosim-robust-design): every tied sample
+// stable, and their mixed robust-stability mu upper bound below 1 on the grid, which guarantees it.
+#include "lti/state_space_json.hpp"
 #include "robust/robust_margins.hpp"
 #include "robust_problem/analysis_grid.hpp"
 #include "robust_problem/generalized_plant.hpp"
@@ -22,8 +24,9 @@ const lti::StateSpace& hinfController() {
     return K;
 }
 
-robust::UncertainSystem closedLoop(const std::vector<RealParameter>& parameters) {
-    return uncertainGeneralizedPlant(robustStudyStructure(), parameters).closeLoop(hinfController(), kMeasurements, kControls);
+robust::UncertainSystem closedLoop(const std::vector<RealParameter>& parameters,
+                                   const lti::StateSpace& controller = hinfController()) {
+    return uncertainGeneralizedPlant(robustStudyStructure(), parameters).closeLoop(controller, kMeasurements, kControls);
 }
 
 TEST(SampledRobustness, EveryOneOfAThousandTiedPlantsIsStable) {
@@ -43,6 +46,20 @@ TEST(SampledRobustness, IndependentSpringsAreNotRobustlyStableAndSamplesShowIt) 
     EXPECT_LT(s.stable, 1000);
     EXPECT_GT(s.worstSpectralAbscissa, 0.0);
 }
+
+class PackedMuDesign : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PackedMuDesign, IsRobustlyStableForTiedParameters) {
+    const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + GetParam() + ".json");
+    const robust::UncertainSystem loop = closedLoop(studyParameters(), K);
+    const SampledStability s = sampledStability(loop, 11, 1000);
+    EXPECT_EQ(s.samples, 1000);
+    EXPECT_EQ(s.stable, 1000) << GetParam();
+    const robust::MuAnalysis mu = robust::robustStability(loop, analysisGrid(loop.nominal(), 60));
+    EXPECT_LT(mu.peakUpper, 1.0) << GetParam() << ": mixed mu of robust stability";
+}
+
+INSTANTIATE_TEST_SUITE_P(Designs, PackedMuDesign, ::testing::Values("mu_complex", "mu_mixed", "reduced"));
 
 }  // namespace
 }  // namespace avcosim::robust_problem

@@ -1,7 +1,5 @@
 # The robust study (`avcosim study robust`): designs, mu analyses, worst case and co-simulation.
 add_library(avcosim_study_robust STATIC
-  order_reduction.cpp
-  robust_designs.cpp
   controller_robustness.cpp
   plant_realisation.cpp
   robust_loop_system.cpp

@@ -18,7 +18,7 @@ const std::vector<std::string> kOutputs{"xm2", "am2", "am3", "fs"};
 }  // namespace
 
 std::vector<std::string> writeBodeComparison(const plant::Structure& structure,
-                                             const std::vector<StudyController>& controllers,
+                                             const std::vector<robust_problem::StudyController>& controllers,
                                              const std::filesystem::path& folder) {
     std::vector<std::pair<std::string, lti::StateSpace>> loops{{"open", robust_problem::disturbanceLoop(structure, std::nullopt)}};
     for (const auto& c : controllers) loops.emplace_back(c.key, robust_problem::disturbanceLoop(structure, c.controller));

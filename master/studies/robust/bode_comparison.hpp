@@ -3,7 +3,7 @@
 #pragma once
 
 #include "model/structure.hpp"
-#include "robust_designs.hpp"
+#include "robust_problem/robust_designs.hpp"
 
 #include <filesystem>
 #include <string>
@@ -14,7 +14,7 @@ namespace avcosim::master {
 // Writes folder/bode.csv and folder/bode_<output>.png (+ .gp); returns the plots' file names,
 // or "<name>: not drawn: reason" entries for the ones gnuplot could not draw.
 std::vector<std::string> writeBodeComparison(const plant::Structure& structure,
-                                             const std::vector<StudyController>& controllers,
+                                             const std::vector<robust_problem::StudyController>& controllers,
                                              const std::filesystem::path& folder);
 
 }  // namespace avcosim::master

@@ -2,10 +2,12 @@
 
 #include "bode_comparison.hpp"
 #include "controller_robustness.hpp"
-#include "robust_designs.hpp"
+#include "robust_problem/robust_designs.hpp"
 #include "robust_loop_system.hpp"
 
+#include "lti/stability.hpp"
 #include "lti/state_space_json.hpp"
+#include "robust_problem/disturbance_loop.hpp"
 #include "model/structure_loader.hpp"
 #include "recorder/csv_table.hpp"
 #include "robust_problem/analysis_grid.hpp"
@@ -19,6 +21,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 namespace avcosim::master {
 
@@ -28,7 +31,6 @@ constexpr double kStopTime = 100.0;
 constexpr double kStep = 0.01;
 // RMS from 10 s on: the colouring filter (time constant 4 s) starts at rest.
 constexpr double kWindowStart = 10.0;
-constexpr int kGridPoints = 100;
 
 std::string fixed(double v, const char* format = "%.4g") {
     char text[32];
@@ -38,15 +40,25 @@ std::string fixed(double v, const char* format = "%.4g") {
 
 struct RmsPair {
     double x2 = 0.0, fs = 0.0;
+    // Why the run stopped early (a unit's output overflowed: the loop is unstable), empty when it
+    // reached the stop time; the RMS figures are then NaN and the CSV holds the rows up to there.
+    std::string divergence;
 };
 
 RmsPair cosimulate(const RobustLoopRun& run, const std::filesystem::path& folder, const std::string& csv) {
     writeRobustLoopSystem(run, folder / (csv.substr(0, csv.size() - 4) + ".ssd"));
-    runSystemFile(folder / (csv.substr(0, csv.size() - 4) + ".ssd"),
-                  {{std::nullopt, kStopTime, kStep}, Algorithm::Jacobi, {}, folder / csv});
+    try {
+        runSystemFile(folder / (csv.substr(0, csv.size() - 4) + ".ssd"),
+                      {{std::nullopt, kStopTime, kStep}, Algorithm::Jacobi, {}, folder / csv});
+    } catch (const std::runtime_error& e) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return {nan, nan, e.what()};
+    }
     const CsvTable table = CsvTable::read(folder / csv);
     return {windowedRms(table, kRobustX2, kWindowStart, kStopTime), windowedRms(table, kRobustForce, kWindowStart, kStopTime)};
 }
+
+std::string rmsText(double rms, const RmsPair& run) { return run.divergence.empty() ? fixed(rms) : "diverged"; }
 
 nlohmann::ordered_json muFigures(const robust::MuAnalysis& mu) {
     return {{"upper", mu.peakUpper}, {"upper_frequency", mu.peakUpperFrequency},
@@ -63,7 +75,7 @@ void writeDkLog(const robust::DkResult& dk, const std::filesystem::path& csv) {
             << step.closedLoopStable << ',' << step.seconds << '\n';
 }
 
-void writeReductionCurve(const ReductionCurve& curve, const std::filesystem::path& csv) {
+void writeReductionCurve(const robust_problem::ReductionCurve& curve, const std::filesystem::path& csv) {
     std::ofstream out(csv);
     out.precision(8);
     out << "order,mu_mixed_upper,stable\n";
@@ -81,9 +93,9 @@ void runRobustStudy(const std::filesystem::path& folder) {
     const robust::UncertainSystem independent =
         robust_problem::uncertainGeneralizedPlant(structure, robust_problem::independentSpringParameters(structure));
     lti::writeStateSpaceJson(tied.lft(), folder / "uncertain_generalized_plant.json");
-    const std::vector<double> grid = robust_problem::analysisGrid(P, kGridPoints);
+    const std::vector<double> grid = robust_problem::analysisGrid(P);
 
-    const RobustDesigns designs = designRobustControllers(P, tied, grid);
+    const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, grid);
     writeDkLog(designs.dk, folder / "dk_log.csv");
     writeReductionCurve(designs.reduction, folder / "reduction_curve.csv");
 
@@ -115,7 +127,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
     metrics["frequency_grid"] = {{"points", grid.size()}, {"from", grid.front()}, {"to", grid.back()}};
 
     const std::size_t springs = structure.springs.size();
-    std::vector<std::string> realisationNotes;
+    std::vector<std::string> realisationNotes, divergenceNotes;
     std::string table =
         "| design | gamma | order | mu RP mixed (upper / lower) | mu RP complex (upper) | RS mixed | RS 8 springs | "
         "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / worst [N] | design time [s] |\n"
@@ -125,6 +137,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
         const ControllerRobustness r = analyseController(tied, independent, c.controller, grid);
         writeMuCsv(r, folder / ("mu_" + c.key + ".csv"));
         const WorstCaseRealisation worst = realiseWorstCase(r.worstCase, springs);
+        const double physicalAbscissa =
+            lti::poles(robust_problem::physicalDisturbanceLoop(structure, c.controller)).real().maxCoeff();
         realisationNotes.push_back("- " + c.title + ": worst case at " + fixed(r.worstCase.frequency) +
                                    " rad/s (predicted gain " + fixed(r.worstCase.predictedGain) + ", realised LFT gain " +
                                    fixed(r.worstCase.realizedGain) + "); as plant parameters: " + worst.note);
@@ -168,14 +182,22 @@ void runRobustStudy(const std::filesystem::path& folder) {
                            {"plant_actuator_gain", worst.plant.actuatorGain},
                            {"plant_actuator_pole", worst.plant.actuatorPole},
                            {"multiplier_band_mismatch", worst.bandMismatch}};
+        m["physical_loop_spectral_abscissa"] = physicalAbscissa;
         m["rms"] = {{"x2_nominal", nominal.x2}, {"fs_nominal", nominal.fs}, {"x2_worst", worstRms.x2},
                     {"fs_worst", worstRms.fs}, {"nominal_csv", c.key + "_nominal.csv"},
                     {"worst_csv", c.key + "_worst.csv"}, {"window", {kWindowStart, kStopTime}}};
-        for (const auto& [what, value, csv] : {std::tuple{"x2_nominal", nominal.x2, c.key + "_nominal.csv"},
-                                               std::tuple{"fs_nominal", nominal.fs, c.key + "_nominal.csv"},
-                                               std::tuple{"x2_worst", worstRms.x2, c.key + "_worst.csv"},
-                                               std::tuple{"fs_worst", worstRms.fs, c.key + "_worst.csv"}})
-            report.addFigure({"rms_" + std::string(what) + "_" + c.key, value, std::string(what).starts_with("x2") ? "m" : "N",
+        if (!nominal.divergence.empty()) m["rms"]["nominal_diverged"] = nominal.divergence;
+        if (!worstRms.divergence.empty()) m["rms"]["worst_diverged"] = worstRms.divergence;
+        if (!nominal.divergence.empty())
+            divergenceNotes.push_back("- " + c.title + ": the nominal run stopped: " + nominal.divergence +
+                                      ". The linear loop of this controller and the plant unit's model (accelerations "
+                                      "with the actuator force) has a pole at real part " + fixed(physicalAbscissa) +
+                                      " 1/s; with the design model it is stable.");
+        for (const auto& [what, value, csv, run] : {std::tuple{"x2_nominal", nominal.x2, c.key + "_nominal.csv", &nominal},
+                                                    std::tuple{"fs_nominal", nominal.fs, c.key + "_nominal.csv", &nominal},
+                                                    std::tuple{"x2_worst", worstRms.x2, c.key + "_worst.csv", &worstRms},
+                                                    std::tuple{"fs_worst", worstRms.fs, c.key + "_worst.csv", &worstRms}})
+            if (run->divergence.empty()) report.addFigure({"rms_" + std::string(what) + "_" + c.key, value, std::string(what).starts_with("x2") ? "m" : "N",
                               "RMS of " + std::string(what).substr(0, 2) + ", " + c.title + ", " +
                                   (std::string(what).ends_with("nominal") ? "nominal plant" : "worst-case plant"),
                               {csv}, kWindowStart, kStopTime});
@@ -186,7 +208,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
                  std::to_string(r.sampledTied.stable) + " / " + std::to_string(r.sampledIndependent.stable) + " of " +
                  std::to_string(kSampledPlants) + " | " +
                  (r.worstCase.destabilizing ? std::string("unbounded") : fixed(r.worstCase.predictedGain)) + " | " +
-                 fixed(nominal.x2) + " / " + fixed(worstRms.x2) + " | " + fixed(nominal.fs) + " / " + fixed(worstRms.fs) +
+                 rmsText(nominal.x2, nominal) + " / " + rmsText(worstRms.x2, worstRms) + " | " +
+                 rmsText(nominal.fs, nominal) + " / " + rmsText(worstRms.fs, worstRms) +
                  " | " + fixed(c.seconds, "%.3g") + " |\n";
     }
     const RmsPair open = cosimulate({"LtiController", folder / "hinf.json", false, {}, kStopTime}, folder, "open_loop.csv");
@@ -238,6 +261,11 @@ void runRobustStudy(const std::filesystem::path& folder) {
             return notes;
         }());
     report.addParagraph(table);
+    if (!divergenceNotes.empty()) {
+        std::string notes = "Runs that diverged (their CSV holds the rows up to the overflow):\n";
+        for (const auto& n : divergenceNotes) notes += n + "\n";
+        report.addParagraph(notes);
+    }
     for (const auto& plot : writeBodeComparison(structure, designs.controllers, folder))
         report.addParagraph(plot.find("not drawn") == std::string::npos ? "![" + plot + "](" + plot + ")" : "Plot " + plot);
     const auto curveFailure = drawTimePlot(

@@ -3,14 +3,14 @@
 // robust performance; each timed and named for the plant (am2, am3 -> u).
 #pragma once
 
-#include "order_reduction.hpp"
+#include "robust_problem/order_reduction.hpp"
 #include "robust/dk_iteration.hpp"
 #include "robust_problem/hinf_design.hpp"
 
 #include <string>
 #include <vector>
 
-namespace avcosim::master {
+namespace avcosim::robust_problem {
 
 struct StudyController {
     std::string key;             // hinf, mu_complex, mu_mixed, reduced: metrics.json and file names
@@ -39,4 +39,4 @@ struct RobustDesigns {
 RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
                                       const std::vector<double>& frequencies);
 
-}  // namespace avcosim::master
+}  // namespace avcosim::robust_problem

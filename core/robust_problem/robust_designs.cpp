@@ -1,4 +1,4 @@
-#include "robust_designs.hpp"
+#include "robust_problem/robust_designs.hpp"
 
 #include "robust/model_reduction.hpp"
 #include "robust_problem/generalized_plant.hpp"
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <chrono>
 
-namespace avcosim::master {
+namespace avcosim::robust_problem {
 
 namespace {
 
@@ -21,7 +21,6 @@ constexpr double kFallbackMuRatio = 1.02;
 
 RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
                                       const std::vector<double>& frequencies) {
-    using robust_problem::namedForThePlant;
     RobustDesigns d;
     d.hinf = robust_problem::designHinf(nominal);
     d.controllers.push_back({"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds});
@@ -30,7 +29,7 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     options.frequencies = frequencies;
     const auto dkStart = Clock::now();
     try {
-        d.dk = robust::dkIteration(uncertain, robust_problem::kMeasurements, robust_problem::kControls, options);
+        d.dk = robust::dkIteration(uncertain, kMeasurements, kControls, options);
     } catch (const std::exception& e) {
         d.dkFailure = e.what();
     }
@@ -63,4 +62,4 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     return d;
 }
 
-}  // namespace avcosim::master
+}  // namespace avcosim::robust_problem

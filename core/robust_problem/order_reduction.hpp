@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-namespace avcosim::master {
+namespace avcosim::robust_problem {
 
 struct ReducedOrderPoint {
     int order = 0;
@@ -26,4 +26,4 @@ struct ReductionCurve {
 ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::StateSpace& controller,
                               const std::vector<double>& frequencies);
 
-}  // namespace avcosim::master
+}  // namespace avcosim::robust_problem

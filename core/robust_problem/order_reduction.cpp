@@ -1,4 +1,4 @@
-#include "order_reduction.hpp"
+#include "robust_problem/order_reduction.hpp"
 
 #include "lti/stability.hpp"
 #include "robust/model_reduction.hpp"
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace avcosim::master {
+namespace avcosim::robust_problem {
 
 ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::StateSpace& controller,
                               const std::vector<double>& frequencies) {
@@ -29,4 +29,4 @@ ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::S
     return curve;
 }
 
-}  // namespace avcosim::master
+}  // namespace avcosim::robust_problem
