@@ -1,4 +1,6 @@
+#include "robust/frequency_response.hpp"
 #include "robust/hinf_synthesis.hpp"
+#include "robust/state_balancing.hpp"
 #include "robust/peak_gain.hpp"
 #include "lti/stability.hpp"
 #include "test_systems.hpp"
@@ -111,6 +113,40 @@ TEST(HinfSynthesis, ModeOnTheAxisHiddenFromTheErrorsIsNamed) {
     auto P = scalarStandardProblem(0.0);
     P.C(0, 0) = 0.0;
     expectRejectionMentioning(P, "imaginary axis");
+}
+
+// The same problem with its state scaled by 1e12 (x' = 1e12 x): an input-output equivalent plant
+// whose system matrix spans 24 decades. The optimum must not move.
+TEST(HinfSynthesis, BadlyScaledStatesGiveTheSameOptimum) {
+    const double a = 1.0;
+    lti::StateSpace P = scalarStandardProblem(a);
+    const double scaling = 1e12;
+    P.B *= scaling;
+    P.C /= scaling;
+    HinfOptions options;
+    options.relativeGammaTolerance = 1e-6;
+    const HinfResult r = hinfSynthesis(P, 1, 1, options);
+    EXPECT_NEAR(r.gamma, optimalGamma(a), 1e-4 * optimalGamma(a));
+    EXPECT_LE(r.closedLoopNormAb13dd, r.gamma * (1 + 1e-6));
+}
+
+TEST(BalancedStates, KeepsTheResponseAndEvensTheScales) {
+    lti::StateSpace P = scalarStandardProblem(1.0);
+    P.B *= 1e6;
+    P.C /= 1e6;
+    const lti::StateSpace balanced = balancedStates(P);
+    for (const double w : {0.0, 0.3, 5.0}) {
+        const Eigen::MatrixXcd before = FrequencyResponse(P).at(w), after = FrequencyResponse(balanced).at(w);
+        EXPECT_LT((before - after).norm(), 1e-12 * before.norm()) << "omega " << w;
+    }
+    const auto spread = [](const lti::StateSpace& s) {
+        const double b = s.B.cwiseAbs().maxCoeff(), c = s.C.cwiseAbs().maxCoeff();
+        return std::max(b, c) / std::min(b, c);
+    };
+    EXPECT_LT(spread(balanced), 1e-3 * spread(P));
+    lti::StateSpace broken = P;
+    broken.A(0, 0) = NAN;
+    EXPECT_THROW(balancedStates(broken), std::invalid_argument);
 }
 
 TEST(HinfSynthesis, BadPartitionIsRejected) {

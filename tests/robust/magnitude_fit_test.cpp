@@ -54,12 +54,38 @@ TEST(MagnitudeFit, OrderGrowsUntilTheToleranceIsMet) {
     EXPECT_LT(rough.maxLog10Error, 0.05);
 }
 
+// A step in magnitude that order 1 cannot follow everywhere: weighted on the low band only, the fit
+// follows that band closely and leaves the error to the unweighted band.
+TEST(MagnitudeFit, WeightsDecideWhereTheErrorGoes) {
+    const auto grid = lti::logspace(-2, 2, 81);
+    std::vector<double> m, lowBand;
+    for (const double w : grid) {
+        m.push_back(w < 1.0 ? 1.0 + w : 10.0 / (1.0 + 1.0 / w));
+        lowBand.push_back(w < 1.0 ? 1.0 : 0.0);
+    }
+    const MagnitudeFit weighted = fitMagnitude(grid, m, 1, lowBand);
+    const FrequencyResponse r(weighted.system);
+    double lowError = 0.0, highError = 0.0;
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+        const double e = std::abs(std::log10(std::abs(r.at(grid[k])(0, 0)) / m[k]));
+        double& band = grid[k] < 1.0 ? lowError : highError;
+        band = std::max(band, e);
+    }
+    EXPECT_NEAR(weighted.maxLog10Error, lowError, 1e-12) << "the reported error is the weighted one";
+    EXPECT_LT(lowError, 0.02);
+    EXPECT_GT(highError, 5.0 * lowError);
+    EXPECT_LT(lowError, fitMagnitude(grid, m, 1).maxLog10Error);
+}
+
 TEST(MagnitudeFit, BadDataIsRefused) {
     EXPECT_THROW(fitMagnitude({}, {}, 1), std::invalid_argument);
     EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0}, 1), std::invalid_argument);
     EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0, 0.0}, 1), std::invalid_argument);
     EXPECT_THROW(fitMagnitude({1.0, NAN}, {1.0, 1.0}, 1), std::invalid_argument);
     EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0, 1.0}, -1), std::invalid_argument);
+    EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0, 1.0}, 1, {1.0}), std::invalid_argument);
+    EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0, 1.0}, 1, {1.0, -1.0}), std::invalid_argument);
+    EXPECT_THROW(fitMagnitude({1.0, 2.0}, {1.0, 1.0}, 1, {0.0, 0.0}), std::invalid_argument);
 }
 
 }  // namespace

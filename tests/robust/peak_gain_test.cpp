@@ -1,3 +1,4 @@
+#include "robust/frequency_response.hpp"
 #include "robust/peak_gain.hpp"
 #include "robust/slicot.hpp"
 #include "test_systems.hpp"
@@ -83,6 +84,22 @@ TEST(PeakGain, PoleOnImaginaryAxisIsAClearError) {
     EXPECT_THROW(hinfNorm(integrator), std::invalid_argument);
     EXPECT_THROW(linfNorm(integrator), std::domain_error);
     EXPECT_THROW(peakGainBySweep(integrator), std::domain_error);
+}
+
+// A stable, lightly damped pole pair at 1e-7 rad/s beside entries of 1e8 (as in a D-scaled plant):
+// the response at omega = 0 is finite and exact, not a pole on the axis, and the sweep finds the
+// resonance above it.
+TEST(PeakGain, SlowStablePoleBesideLargeEntriesIsNoPoleOnTheAxis) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3);
+    A << -1e-9, 1e-7, 0.0, -1e-7, -1e-9, 0.0, 0.0, 0.0, -1e8;
+    const auto sys = makeSystem(A, Eigen::MatrixXd::Ones(3, 1), Eigen::MatrixXd::Ones(1, 3), Eigen::MatrixXd::Zero(1, 1));
+    // G(0) = C (-A)^-1 B: the pair's block inverse summed, plus 1e-8 from the fast pole.
+    const Eigen::Matrix2d pair = -A.topLeftCorner(2, 2);
+    const double expected = pair.inverse().sum() + 1e-8;
+    EXPECT_NEAR(FrequencyResponse(sys).at(0.0)(0, 0).real() / expected, 1.0, 1e-9);
+    const PeakGain sweep = peakGainBySweep(sys);
+    EXPECT_GT(sweep.gain, expected);
+    EXPECT_NEAR(sweep.frequency, 1e-7, 1e-9);
 }
 
 TEST(PeakGain, DiscreteSystemIsRejected) {
