@@ -6,6 +6,7 @@
 #include "robust_loop_system.hpp"
 
 #include "lti/stability.hpp"
+#include "robust/frequency_response.hpp"
 #include "lti/state_space_json.hpp"
 #include "robust_problem/disturbance_loop.hpp"
 #include "model/structure_loader.hpp"
@@ -31,6 +32,8 @@ constexpr double kStopTime = 100.0;
 constexpr double kStep = 0.01;
 // RMS from 10 s on: the colouring filter (time constant 4 s) starts at rest.
 constexpr double kWindowStart = 10.0;
+// The study's actuator 1/(s/50 + 1): where the loop the design model leaves out has most gain.
+constexpr double kActuatorCorner = 50.0;
 
 std::string fixed(double v, const char* format = "%.4g") {
     char text[32];
@@ -189,10 +192,14 @@ void runRobustStudy(const std::filesystem::path& folder) {
         if (!nominal.divergence.empty()) m["rms"]["nominal_diverged"] = nominal.divergence;
         if (!worstRms.divergence.empty()) m["rms"]["worst_diverged"] = worstRms.divergence;
         if (!nominal.divergence.empty())
-            divergenceNotes.push_back("- " + c.title + ": the nominal run stopped: " + nominal.divergence +
-                                      ". The linear loop of this controller and the plant unit's model (accelerations "
-                                      "with the actuator force) has a pole at real part " + fixed(physicalAbscissa) +
-                                      " 1/s; with the design model it is stable.");
+            divergenceNotes.push_back(
+                "- " + c.title + ": the nominal run stopped: " + nominal.divergence +
+                ". The linear loop of this controller and the plant unit's model has a pole at real part " +
+                fixed(physicalAbscissa) + " 1/s (with the design model it is stable): the controller's gain from am3 "
+                "to u is " + fixed(std::abs(robust::FrequencyResponse(c.controller).at(kActuatorCorner)(0, 1))) +
+                " at the actuator's corner (" + fixed(kActuatorCorner) + " rad/s), and the plant unit's am3 carries "
+                "the actuator force, which the design model leaves out, so u -> fs -> am3 -> u closes a loop of that "
+                "gain through the actuator lag.");
         for (const auto& [what, value, csv, run] : {std::tuple{"x2_nominal", nominal.x2, c.key + "_nominal.csv", &nominal},
                                                     std::tuple{"fs_nominal", nominal.fs, c.key + "_nominal.csv", &nominal},
                                                     std::tuple{"x2_worst", worstRms.x2, c.key + "_worst.csv", &worstRms},
