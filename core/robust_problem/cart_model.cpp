@@ -20,7 +20,7 @@ Eigen::Index cartOfAccelerometer(const plant::Structure& s, const std::string& n
 
 }  // namespace
 
-lti::StateSpace studyCartModel(const plant::Structure& structure) {
+lti::StateSpace studyCartModel(const plant::Structure& structure, AccelerationModel accelerations) {
     const lti::StateSpace mech = plant::mechanicalModel(structure);
     const Eigen::Index n = mech.states() / 2;
     const Eigen::Index cart2 = cartOfAccelerometer(structure, "am2");
@@ -31,6 +31,11 @@ lti::StateSpace studyCartModel(const plant::Structure& structure) {
     sys.C.resize(3, mech.states());
     sys.C << mech.C.row(cart2), mech.A.row(n + cart2), mech.A.row(n + cart3);
     sys.D = Eigen::MatrixXd::Zero(3, 2);
+    if (accelerations == AccelerationModel::WithForceTerms) {
+        // mechanicalModel's outputs are x1..xn, v1..vn, a1..an; its D holds the force terms of a1..an.
+        sys.D.row(1) = mech.D.row(2 * n + cart2);
+        sys.D.row(2) = mech.D.row(2 * n + cart3);
+    }
     sys.inputs = mech.inputs;  // fs, ds
     sys.outputs = {"xm2", "am2", "am3"};
     return sys;

@@ -10,10 +10,15 @@
 
 namespace avcosim::robust_problem {
 
+enum class AccelerationModel {
+    Study,              // Annex A: accelerations from the states only
+    WithForceTerms,     // as the plant unit measures them: the forces on a cart reach its accelerometer
+};
+
 // Inputs fs (force on the actuator's cart), ds (force on the disturbance cart); outputs xm2
 // (displacement of the cart of accelerometer am2), am2, am3 (accelerations of the carts of those
-// accelerometers, without direct force terms). Throws std::invalid_argument when the structure
-// has no accelerometer am2 or am3.
-lti::StateSpace studyCartModel(const plant::Structure& structure);
+// accelerometers, with or without the direct force terms). Throws std::invalid_argument when the
+// structure has no accelerometer am2 or am3.
+lti::StateSpace studyCartModel(const plant::Structure& structure, AccelerationModel accelerations = AccelerationModel::Study);
 
 }  // namespace avcosim::robust_problem

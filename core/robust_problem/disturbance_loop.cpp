@@ -8,8 +8,9 @@
 
 namespace avcosim::robust_problem {
 
-lti::StateSpace disturbanceLoop(const plant::Structure& structure, const std::optional<lti::StateSpace>& controller) {
-    std::vector<lti::StateSpace> blocks{studyCartModel(structure), nominalActuator(), disturbanceColouring()};
+lti::StateSpace disturbanceLoop(const plant::Structure& structure, const std::optional<lti::StateSpace>& controller,
+                                AccelerationModel accelerations) {
+    std::vector<lti::StateSpace> blocks{studyCartModel(structure, accelerations), nominalActuator(), disturbanceColouring()};
     const std::vector<std::string> outputs{"xm2", "am2", "am3", "fs"};
     if (controller) {
         blocks.push_back(*controller);

@@ -38,7 +38,7 @@ std::vector<std::string> generalizedPlantOutputs(const GeneralizedPlantOptions& 
 
 lti::StateSpace generalizedPlant(const plant::Structure& structure, const GeneralizedPlantOptions& options) {
     const bool shared = options.noise == SensorNoise::Shared;
-    lti::StateSpace carts = lti::selectSignals(studyCartModel(structure), {"am2", "am3"}, {"fs", "ds"});
+    lti::StateSpace carts = lti::selectSignals(studyCartModel(structure, options.accelerations), {"am2", "am3"}, {"fs", "ds"});
     std::vector<lti::StateSpace> blocks{
         performanceWeight(),
         accelerationWeight(),

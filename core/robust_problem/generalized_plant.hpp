@@ -5,6 +5,7 @@
 
 #include "lti/state_space.hpp"
 #include "model/structure.hpp"
+#include "robust_problem/cart_model.hpp"
 
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct GeneralizedPlantOptions {
     //   fs = ActNom (u + wunc),            zunc = Wunc u           ActNom (1 + Wunc unc)
     // Without them (the nominal plant) the two weights have no effect and are left out.
     bool dynamicUncertaintyChannels = false;
+    // Annex A's design model, or the accelerations as the plant unit measures them.
+    AccelerationModel accelerations = AccelerationModel::Study;
 };
 
 // Names of the external signals, in order, for the given options.

@@ -17,23 +17,30 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 // When no reduced order keeps mu < 1: the smallest order within this factor of the full order's mu.
 constexpr double kFallbackMuRatio = 1.02;
 
+// One DK iteration; its failure as text, so that the study goes on without that design.
+void runDk(const robust::UncertainSystem& plant, const std::vector<double>& frequencies, robust::DkResult& result,
+           double& seconds, std::string& failure) {
+    robust::DkOptions options;
+    options.frequencies = frequencies;
+    const auto start = Clock::now();
+    try {
+        result = robust::dkIteration(plant, kMeasurements, kControls, options);
+    } catch (const std::exception& e) {
+        failure = e.what();
+    }
+    seconds = secondsSince(start);
+}
+
 }  // namespace
 
 RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
+                                      const robust::UncertainSystem& uncertainWithForceTerms,
                                       const std::vector<double>& frequencies) {
     RobustDesigns d;
     d.hinf = robust_problem::designHinf(nominal);
     d.controllers.push_back({"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds});
 
-    robust::DkOptions options;
-    options.frequencies = frequencies;
-    const auto dkStart = Clock::now();
-    try {
-        d.dk = robust::dkIteration(uncertain, kMeasurements, kControls, options);
-    } catch (const std::exception& e) {
-        d.dkFailure = e.what();
-    }
-    d.dkSeconds = secondsSince(dkStart);
+    runDk(uncertain, frequencies, d.dk, d.dkSeconds, d.dkFailure);
     if (d.dkFailure.empty()) {
         d.controllers.push_back(
             {"mu_complex", "complex mu (DK)", "MuController", namedForThePlant(d.dk.controller), d.dkSeconds});
@@ -59,6 +66,12 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     const lti::StateSpace reduced = robust::reduceOrder(full, d.reducedOrder);
     d.controllers.push_back({"reduced", fullName + " reduced to order " + std::to_string(reduced.states()),
                              "MixedMuReducedController", namedForThePlant(reduced), secondsSince(reductionStart)});
+
+    runDk(uncertainWithForceTerms, frequencies, d.dkWithForceTerms, d.dkWithForceTermsSeconds, d.dkWithForceTermsFailure);
+    if (d.dkWithForceTermsFailure.empty())
+        d.controllers.push_back({"mu_force_terms", "complex mu (DK), accelerations with force terms",
+                                 "MuForceTermsController", namedForThePlant(d.dkWithForceTerms.controller),
+                                 d.dkWithForceTermsSeconds, AccelerationModel::WithForceTerms});
     return d;
 }
 

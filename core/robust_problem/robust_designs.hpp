@@ -5,6 +5,7 @@
 
 #include "robust_problem/order_reduction.hpp"
 #include "robust/dk_iteration.hpp"
+#include "robust_problem/cart_model.hpp"
 #include "robust_problem/hinf_design.hpp"
 
 #include <string>
@@ -18,6 +19,8 @@ struct StudyController {
     std::string unitName;        // its own FMU
     lti::StateSpace controller;  // am2, am3 -> u
     double seconds = 0.0;        // design time (reduced: the whole order sweep)
+    // The design model it was made on (and is analysed on).
+    AccelerationModel model = AccelerationModel::Study;
 };
 
 struct RobustDesigns {
@@ -27,16 +30,24 @@ struct RobustDesigns {
     // Why the DK iteration gave no controller (empty when it did): the study then goes on with
     // H-infinity alone and reduces that controller instead.
     std::string dkFailure;
+    // DK on the plant with the accelerations as the plant unit measures them (the force on cart 3
+    // reaches am3), which Annex A's model leaves out.
+    robust::DkResult dkWithForceTerms;
+    double dkWithForceTermsSeconds = 0.0;
+    std::string dkWithForceTermsFailure;
     ReductionCurve reduction;
     // The order the reduced controller was taken at, and why (mu < 1, or the fallback when no
     // order reaches it).
     int reducedOrder = 0;
     std::string reducedChoice;
-    std::vector<StudyController> controllers;  // hinf, mu_complex, mu_mixed (when DK ran), reduced
+    // hinf, mu_complex, mu_mixed (when DK ran), reduced, mu_force_terms (when its DK ran)
+    std::vector<StudyController> controllers;
 };
 
-// nominal: the 11-state generalized plant; uncertain: the same with k, b, deltaT and unc pulled out.
+// nominal: the 11-state generalized plant; uncertain: the same with k, b, deltaT and unc pulled
+// out; uncertainWithForceTerms: uncertain with AccelerationModel::WithForceTerms.
 RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
+                                      const robust::UncertainSystem& uncertainWithForceTerms,
                                       const std::vector<double>& frequencies);
 
 }  // namespace avcosim::robust_problem

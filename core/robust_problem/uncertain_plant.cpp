@@ -18,8 +18,9 @@ void renameChannel(std::vector<std::string>& names, const std::string& from, con
 }  // namespace
 
 robust::UncertainSystem uncertainGeneralizedPlant(const plant::Structure& structure,
-                                                  const std::vector<RealParameter>& parameters, SensorNoise noise) {
-    const GeneralizedPlantOptions options{noise, true};
+                                                  const std::vector<RealParameter>& parameters, SensorNoise noise,
+                                                  AccelerationModel accelerations) {
+    const GeneralizedPlantOptions options{noise, true, accelerations};
     std::vector<robust::ParameterRange> ranges;
     for (const auto& p : parameters) ranges.push_back({p.name, p.nominal, p.lower, p.upper});
     const robust::PulledOutParameters pulled = robust::pullOutParameters(

@@ -21,7 +21,8 @@ inline constexpr const char* kActuatorElement = "unc";
 // [dist, noise..., u] -> [e1, e2, e3, m1, m2]. structure gives everything but the parameters.
 robust::UncertainSystem uncertainGeneralizedPlant(const plant::Structure& structure,
                                                   const std::vector<RealParameter>& parameters,
-                                                  SensorNoise noise = SensorNoise::Independent);
+                                                  SensorNoise noise = SensorNoise::Independent,
+                                                  AccelerationModel accelerations = AccelerationModel::Study);
 
 // The element values that put the parameters at the given values (physical units) and the
 // dynamic uncertainties at the given systems (SISO, stable; norm <= 0.4 and <= 0.35 inside the set).

@@ -11,15 +11,18 @@ add_custom_command(OUTPUT ${design_dir}/hinf.json
   DEPENDS avcosim-robust-design ${structure}
   COMMENT "Designing the H-infinity controller of the robust study"
   VERBATIM)
-# One DK iteration gives the three mu designs.
-add_custom_command(OUTPUT ${design_dir}/mu_complex.json ${design_dir}/mu_mixed.json ${design_dir}/reduced.json
+# One run gives the four mu designs (two DK iterations: Annex A's model, and the accelerations with
+# their force terms).
+set(mu_designs mu_complex mu_mixed reduced mu_force_terms)
+list(TRANSFORM mu_designs PREPEND ${design_dir}/)
+list(TRANSFORM mu_designs APPEND .json)
+add_custom_command(OUTPUT ${mu_designs}
   COMMAND avcosim-robust-design --structure ${structure} --design mu --output-dir ${design_dir}
   DEPENDS avcosim-robust-design ${structure}
   COMMENT "Designing the mu controllers of the robust study (DK iteration, order reduction)"
   VERBATIM)
-# The three units share that one run: a target of their own makes it run once, not once per unit.
-add_custom_target(robust_mu_designs
-  DEPENDS ${design_dir}/mu_complex.json ${design_dir}/mu_mixed.json ${design_dir}/reduced.json)
+# The units share that one run: a target of their own makes it run once, not once per unit.
+add_custom_target(robust_mu_designs DEPENDS ${mu_designs})
 
 add_lti_controller_fmu(HinfController
   GUID "{3f1b7c52-9a64-4e0d-8d2b-6c5e1a7f0b93}"
@@ -43,4 +46,10 @@ add_lti_controller_fmu(MixedMuReducedController
   DESCRIPTION "Balanced truncation of the mixed mu controller of the robust study (am2, am3 -> u), exact over each communication step"
   CONTROLLER_FILE reduced.json
   RESOURCES ${design_dir}/reduced.json
+  RESOURCE_DEPENDS robust_mu_designs)
+add_lti_controller_fmu(MuForceTermsController
+  GUID "{6a2c9e14-3b7f-4d05-8e91-c4f0a27d5b36}"
+  DESCRIPTION "Complex mu controller of the robust study by DK iteration on accelerations with their force terms, as the plant unit measures them (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE mu_force_terms.json
+  RESOURCES ${design_dir}/mu_force_terms.json
   RESOURCE_DEPENDS robust_mu_designs)

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Designs the controllers of the robust study and writes them as state-space JSON"};
     std::string structureFile, design = "hinf", outputDir;
     app.add_option("--structure", structureFile, "URDF structure of the plant (robust_study.urdf)")->required();
-    app.add_option("--design", design, "hinf, or mu (mu_complex, mu_mixed and reduced, by DK iteration)")
+    app.add_option("--design", design, "hinf, or mu (mu_complex, mu_mixed, reduced and mu_force_terms, by DK iteration)")
         ->check(CLI::IsMember({"hinf", "mu"}));
     app.add_option("--output-dir", outputDir, "folder to write <design>.json into")->required();
     CLI11_PARSE(app, argc, argv);
@@ -44,12 +44,20 @@ int main(int argc, char** argv) {
             const robust_problem::HinfDesign hinf = robust_problem::designHinf(P);
             controllers.push_back({"hinf", "H-infinity", "HinfController", hinf.controller, hinf.seconds});
         } else {
+            using robust_problem::AccelerationModel;
             const robust::UncertainSystem tied =
                 robust_problem::uncertainGeneralizedPlant(structure, robust_problem::studyParameters());
+            const robust::UncertainSystem tiedWithForceTerms = robust_problem::uncertainGeneralizedPlant(
+                structure, robust_problem::studyParameters(), robust_problem::SensorNoise::Independent,
+                AccelerationModel::WithForceTerms);
             const robust_problem::RobustDesigns designs =
-                robust_problem::designRobustControllers(P, tied, robust_problem::analysisGrid(P));
+                robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, robust_problem::analysisGrid(P));
             printDkLog(designs.dk);
             if (!designs.dkFailure.empty()) throw std::runtime_error("DK iteration failed: " + designs.dkFailure);
+            std::printf("  with the force terms in the accelerations:\n");
+            printDkLog(designs.dkWithForceTerms);
+            if (!designs.dkWithForceTermsFailure.empty())
+                throw std::runtime_error("DK iteration with force terms failed: " + designs.dkWithForceTermsFailure);
             for (const auto& c : designs.controllers)
                 if (c.key != "hinf") controllers.push_back(c);
         }

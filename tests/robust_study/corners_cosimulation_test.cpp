@@ -74,7 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
     KAndBRange, CornerCosimulation,
     ::testing::Combine(::testing::Values(PackedController{"HinfController", "hinf"}, PackedController{"MuController", "mu_complex"},
                                          PackedController{"MixedMuController", "mu_mixed"},
-                                         PackedController{"MixedMuReducedController", "reduced"}),
+                                         PackedController{"MixedMuReducedController", "reduced"},
+                                         PackedController{"MuForceTermsController", "mu_force_terms"}),
                        ::testing::Values(Corner{1.5, 0.008}, Corner{1.5, 0.012}, Corner{2.5, 0.008}, Corner{2.5, 0.012})));
 
 }  // namespace

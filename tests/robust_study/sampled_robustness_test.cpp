@@ -2,7 +2,8 @@
 // study ties them, every sample is stable, as the mu lower bound below 1 allows; with the four
 // springs and dampers independent the lower bound certifies a destabilising perturbation, and
 // samples find them. The packed mu designs (built by avcosim-robust-design): every tied sample
-// stable, and their mixed robust-stability mu upper bound below 1 on the grid, which guarantees it.
+// stable on the model each was designed on, and for those on Annex A's model the mixed
+// robust-stability mu upper bound below 1 on the grid, which guarantees it.
 #include "lti/state_space_json.hpp"
 #include "robust/robust_margins.hpp"
 #include "robust_problem/analysis_grid.hpp"
@@ -25,8 +26,10 @@ const lti::StateSpace& hinfController() {
 }
 
 robust::UncertainSystem closedLoop(const std::vector<RealParameter>& parameters,
-                                   const lti::StateSpace& controller = hinfController()) {
-    return uncertainGeneralizedPlant(robustStudyStructure(), parameters).closeLoop(controller, kMeasurements, kControls);
+                                   const lti::StateSpace& controller = hinfController(),
+                                   AccelerationModel model = AccelerationModel::Study) {
+    return uncertainGeneralizedPlant(robustStudyStructure(), parameters, SensorNoise::Independent, model)
+        .closeLoop(controller, kMeasurements, kControls);
 }
 
 TEST(SampledRobustness, EveryOneOfAThousandTiedPlantsIsStable) {
@@ -47,19 +50,34 @@ TEST(SampledRobustness, IndependentSpringsAreNotRobustlyStableAndSamplesShowIt) 
     EXPECT_GT(s.worstSpectralAbscissa, 0.0);
 }
 
-class PackedMuDesign : public ::testing::TestWithParam<const char*> {};
+struct PackedDesign {
+    const char* name;
+    AccelerationModel model;  // the one it was designed on
+    // Whether its mixed mu of robust stability is below 1, which guarantees robust stability: the
+    // designs on Annex A's model reach it; the one with the force terms does not (about 1.09), and
+    // only the samples speak for it.
+    bool muBelowOne;
+};
+
+class PackedMuDesign : public ::testing::TestWithParam<PackedDesign> {};
 
 TEST_P(PackedMuDesign, IsRobustlyStableForTiedParameters) {
-    const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + GetParam() + ".json");
-    const robust::UncertainSystem loop = closedLoop(studyParameters(), K);
+    const PackedDesign design = GetParam();
+    const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + design.name + ".json");
+    const robust::UncertainSystem loop = closedLoop(studyParameters(), K, design.model);
     const SampledStability s = sampledStability(loop, 11, 1000);
     EXPECT_EQ(s.samples, 1000);
-    EXPECT_EQ(s.stable, 1000) << GetParam();
+    EXPECT_EQ(s.stable, 1000) << design.name;
     const robust::MuAnalysis mu = robust::robustStability(loop, analysisGrid(loop.nominal(), 60));
-    EXPECT_LT(mu.peakUpper, 1.0) << GetParam() << ": mixed mu of robust stability";
+    EXPECT_LE(mu.peakLower, mu.peakUpper * (1 + 1e-9));
+    if (design.muBelowOne) EXPECT_LT(mu.peakUpper, 1.0) << design.name << ": mixed mu of robust stability";
 }
 
-INSTANTIATE_TEST_SUITE_P(Designs, PackedMuDesign, ::testing::Values("mu_complex", "mu_mixed", "reduced"));
+INSTANTIATE_TEST_SUITE_P(Designs, PackedMuDesign,
+                         ::testing::Values(PackedDesign{"mu_complex", AccelerationModel::Study, true},
+                                           PackedDesign{"mu_mixed", AccelerationModel::Study, true},
+                                           PackedDesign{"reduced", AccelerationModel::Study, true},
+                                           PackedDesign{"mu_force_terms", AccelerationModel::WithForceTerms, false}));
 
 }  // namespace
 }  // namespace avcosim::robust_problem

@@ -21,7 +21,8 @@ std::vector<std::string> writeBodeComparison(const plant::Structure& structure,
                                              const std::vector<robust_problem::StudyController>& controllers,
                                              const std::filesystem::path& folder) {
     std::vector<std::pair<std::string, lti::StateSpace>> loops{{"open", robust_problem::disturbanceLoop(structure, std::nullopt)}};
-    for (const auto& c : controllers) loops.emplace_back(c.key, robust_problem::disturbanceLoop(structure, c.controller));
+    for (const auto& c : controllers)
+        loops.emplace_back(c.key, robust_problem::disturbanceLoop(structure, c.controller, c.model));
 
     const auto csv = folder / "bode.csv";
     std::ofstream out(csv);
@@ -44,7 +45,7 @@ std::vector<std::string> writeBodeComparison(const plant::Structure& structure,
     std::vector<std::string> plots;
     for (const auto& o : kOutputs) {
         TimePlot plot{.png = folder / ("bode_" + o + ".png"),
-                      .title = "dist -> " + o + ": open vs closed loop (study model)",
+                      .title = "dist -> " + o + ": open vs closed loop (each on its design model)",
                       .yLabel = "magnitude [dB]",
                       .xLabel = "frequency [rad/s]",
                       .logX = true};

@@ -92,14 +92,24 @@ void runRobustStudy(const std::filesystem::path& folder) {
     const plant::Structure structure = plant::loadStructure(AVCOSIM_PLANT_RESOURCES "/robust_study.urdf");
     const lti::StateSpace P = robust_problem::generalizedPlant(structure);
     lti::writeStateSpaceJson(P, folder / "generalized_plant.json");
-    const robust::UncertainSystem tied = robust_problem::uncertainGeneralizedPlant(structure, robust_problem::studyParameters());
-    const robust::UncertainSystem independent =
-        robust_problem::uncertainGeneralizedPlant(structure, robust_problem::independentSpringParameters(structure));
+    using robust_problem::AccelerationModel;
+    // The uncertain plants with k and b tied and with the eight springs and dampers independent,
+    // on Annex A's model and with the accelerations' force terms.
+    const auto uncertainPlant = [&](bool tiedParameters, AccelerationModel model) {
+        return robust_problem::uncertainGeneralizedPlant(
+            structure, tiedParameters ? robust_problem::studyParameters() : robust_problem::independentSpringParameters(structure),
+            robust_problem::SensorNoise::Independent, model);
+    };
+    const robust::UncertainSystem tied = uncertainPlant(true, AccelerationModel::Study);
+    const robust::UncertainSystem independent = uncertainPlant(false, AccelerationModel::Study);
+    const robust::UncertainSystem tiedWithForceTerms = uncertainPlant(true, AccelerationModel::WithForceTerms);
+    const robust::UncertainSystem independentWithForceTerms = uncertainPlant(false, AccelerationModel::WithForceTerms);
     lti::writeStateSpaceJson(tied.lft(), folder / "uncertain_generalized_plant.json");
     const std::vector<double> grid = robust_problem::analysisGrid(P);
 
-    const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, grid);
+    const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, grid);
     writeDkLog(designs.dk, folder / "dk_log.csv");
+    writeDkLog(designs.dkWithForceTerms, folder / "dk_log_force_terms.csv");
     writeReductionCurve(designs.reduction, folder / "reduction_curve.csv");
 
     nlohmann::ordered_json metrics;
@@ -124,6 +134,12 @@ void runRobustStudy(const std::filesystem::path& folder) {
     metrics["mu_complex"]["dk_iterations"] = designs.dk.log.size();
     metrics["mu_complex"]["dk_stop_reason"] = designs.dk.stopReason;
     metrics["mu_complex"]["dk_log"] = "dk_log.csv";
+    if (!designs.dkWithForceTermsFailure.empty())
+        metrics["mu_force_terms"]["dk_failure"] = designs.dkWithForceTermsFailure;
+    metrics["mu_force_terms"]["dk_seconds"] = designs.dkWithForceTermsSeconds;
+    metrics["mu_force_terms"]["dk_iterations"] = designs.dkWithForceTerms.log.size();
+    metrics["mu_force_terms"]["dk_stop_reason"] = designs.dkWithForceTerms.stopReason;
+    metrics["mu_force_terms"]["dk_log"] = "dk_log_force_terms.csv";
     metrics["reduced"]["choice"] = designs.reducedChoice;
     metrics["reduced"]["curve"] = "reduction_curve.csv";
     if (designs.reduction.smallestRobustOrder) metrics["reduced"]["smallest_order_mu_below_1"] = *designs.reduction.smallestRobustOrder;
@@ -137,7 +153,9 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& c : designs.controllers) {
         lti::writeStateSpaceJson(c.controller, folder / (c.key + ".json"));
-        const ControllerRobustness r = analyseController(tied, independent, c.controller, grid);
+        const bool forceTerms = c.model == AccelerationModel::WithForceTerms;
+        const ControllerRobustness r = analyseController(forceTerms ? tiedWithForceTerms : tied,
+                                                         forceTerms ? independentWithForceTerms : independent, c.controller, grid);
         writeMuCsv(r, folder / ("mu_" + c.key + ".csv"));
         const WorstCaseRealisation worst = realiseWorstCase(r.worstCase, springs);
         const double physicalAbscissa =
@@ -256,6 +274,12 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "; the study ran with H-infinity only and reduced that controller.") + " The study fed both noise weights "
         "from one input; that plant has a rank-1 D21 and needs regularisation (1e-3): gamma " +
         fixed(metrics["hinf_shared_noise"]["gamma"]) + ".");
+    report.addParagraph(
+        "Beyond the study: complex mu (DK) on the same problem with the accelerations as the plant unit measures "
+        "them (the actuator force on cart 3 reaches am3), analysed on that model: robust performance mu complex " +
+        figure("mu_force_terms", "robust_performance_complex", "upper") + ", mixed " +
+        figure("mu_force_terms", "robust_performance_mixed", "upper") + ", " + figure("mu_force_terms", "order") +
+        " states (dk_log_force_terms.csv). It is the DK design that runs on the plant unit.");
     report.addParagraph(
         "Co-simulation: DisturbanceSource (unit white noise per step through Wdist = 0.25/(s+0.25), seed 1), "
         "ThreeCartPlant (structure robust_study, exact ZOH map, no sensor noise, as the study's lsim), the controller "
