@@ -54,6 +54,19 @@ TEST(CartModel, IsTheMechanicalModelWithoutDirectForceTerms) {
     }
 }
 
+TEST(CartModel, WithForceTermsIsThePhysicalModelsAccelerations) {
+    const lti::StateSpace carts = studyCartModel(robustStudyStructure(), AccelerationModel::WithForceTerms);
+    const lti::StateSpace mech = plant::mechanicalModel(robustStudyStructure());
+    for (const double w : {0.0, 0.5, 2.0, 9.0, 300.0}) {
+        const Eigen::MatrixXcd model = lti::freqResponse(carts, w), physical = lti::freqResponse(mech, w);
+        for (Eigen::Index input = 0; input < 2; ++input) {
+            EXPECT_LT(std::abs(physical(row(mech, "a2"), input) - model(1, input)), 1e-12) << "omega " << w;
+            EXPECT_LT(std::abs(physical(row(mech, "a3"), input) - model(2, input)), 1e-12) << "omega " << w;
+            EXPECT_LT(std::abs(physical(row(mech, "x2"), input) - model(0, input)), 1e-12) << "omega " << w;
+        }
+    }
+}
+
 TEST(GeneralizedPlant, HasElevenStatesAndTheStudysSignals) {
     const lti::StateSpace P = generalizedPlant(robustStudyStructure());
     EXPECT_EQ(P.states(), 11);
