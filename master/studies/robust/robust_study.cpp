@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <set>
 
 namespace avcosim::master {
 
@@ -147,6 +148,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
 
     const std::size_t springs = structure.springs.size();
     std::vector<std::string> realisationNotes, divergenceNotes;
+    std::set<std::string> divergedRuns;  // CSV files of runs that overflowed: left out of the time plots
     std::string table =
         "| design | gamma | order | mu RP mixed (upper / lower) | mu RP complex (upper) | RS mixed | RS 8 springs | "
         "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / worst [N] | design time [s] |\n"
@@ -207,8 +209,14 @@ void runRobustStudy(const std::filesystem::path& folder) {
         m["rms"] = {{"x2_nominal", nominal.x2}, {"fs_nominal", nominal.fs}, {"x2_worst", worstRms.x2},
                     {"fs_worst", worstRms.fs}, {"nominal_csv", c.key + "_nominal.csv"},
                     {"worst_csv", c.key + "_worst.csv"}, {"window", {kWindowStart, kStopTime}}};
-        if (!nominal.divergence.empty()) m["rms"]["nominal_diverged"] = nominal.divergence;
-        if (!worstRms.divergence.empty()) m["rms"]["worst_diverged"] = worstRms.divergence;
+        if (!nominal.divergence.empty()) {
+            m["rms"]["nominal_diverged"] = nominal.divergence;
+            divergedRuns.insert(c.key + "_nominal.csv");
+        }
+        if (!worstRms.divergence.empty()) {
+            m["rms"]["worst_diverged"] = worstRms.divergence;
+            divergedRuns.insert(c.key + "_worst.csv");
+        }
         if (!nominal.divergence.empty())
             divergenceNotes.push_back(
                 "- " + c.title + ": the nominal run stopped: " + nominal.divergence +
@@ -293,7 +301,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
         }());
     report.addParagraph(table);
     if (!divergenceNotes.empty()) {
-        std::string notes = "Runs that diverged (their CSV holds the rows up to the overflow):\n";
+        std::string notes = "Runs that diverged (their CSV holds the rows up to the overflow; the time plots leave them out):\n";
         for (const auto& n : divergenceNotes) notes += n + "\n";
         report.addParagraph(notes);
     }
@@ -325,7 +333,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
                           std::string(label) + ", " + plantCase + " plant", unit, {}, 0.0, kStopTime};
             if (std::string(plantCase) == "nominal") plot.series.push_back({"open_loop.csv", column, "open loop"});
             for (const auto& c : designs.controllers)
-                plot.series.push_back({c.key + "_" + plantCase + ".csv", column, c.title});
+                if (!divergedRuns.contains(c.key + "_" + plantCase + ".csv"))
+                    plot.series.push_back({c.key + "_" + plantCase + ".csv", column, c.title});
             report.addPlot(plot);
         }
     report.write();
