@@ -1,6 +1,6 @@
 // mu-synthesis by DK iteration: K-step = H-infinity synthesis on the D-scaled plant, D-step =
-// the mu upper bound's D-scales over a frequency grid fitted by stable minimum-phase rational
-// functions. The real parameters are covered by complex scalars (complex mu); the mixed mu
+// the mu upper bound's D-scales over a frequency grid (increasing) fitted by stable minimum-phase
+// rational functions, weighted by (mu / peak mu)^2 and held flat beyond the grid. The real parameters are covered by complex scalars (complex mu); the mixed mu
 // upper bound (real parameters as real) of every controller is evaluated and reported too.
 #pragma once
 
@@ -30,7 +30,7 @@ struct DkIterationLog {
     double gamma = 0.0;             // verified gamma of the K-step on the scaled plant
     int controllerOrder = 0;
     std::vector<int> scalingOrders;  // order of the fitted D of each uncertainty block used in this K-step
-    double scalingFitError = 0.0;   // worst max log10 error of those fits
+    double scalingFitError = 0.0;   // worst weighted max log10 error of those fits
     bool closedLoopStable = false;  // nominal closed loop, checked on the unscaled plant
     double seconds = 0.0;           // K-step, analysis and the following D-step
 };
