@@ -96,6 +96,9 @@ TEST(DkIteration, InconsistentOptionsAreRefused) {
     o = smallOptions();
     o.maxIterations = -1;
     EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
+    o = smallOptions();
+    std::swap(o.frequencies.front(), o.frequencies.back());
+    EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
 }
 
 }  // namespace
