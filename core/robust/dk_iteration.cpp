@@ -71,6 +71,7 @@ struct Step {
     lti::StateSpace controller;
     double gamma = 0.0;
     MuAnalysis complexMu;
+    MuAnalysis mixed;
     double mixedMu = 0.0;
     bool stable = false;
 };
@@ -84,7 +85,8 @@ public:
         if (!std::is_sorted(options.frequencies.begin(), options.frequencies.end()))
             throw std::invalid_argument("dkIteration: the frequencies must be in increasing order");
         fitGrid_ = fitGrid(options.frequencies);
-        if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0))
+        if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0) ||
+            (options.weightTowardsMixedMu && !options.evaluateMixedMu))
             throw std::invalid_argument("dkIteration: inconsistent options");
     }
 
@@ -100,14 +102,16 @@ public:
             HinfOptions hinf = options_.hinf;
             hinf.initialGamma = std::max(step.complexMu.peakUpper, hinf.minGamma * 10.0);
             try {
-                step = kStep(scaledPlant(step.complexMu, orders, fitError), hinf);
+                step = kStep(scaledPlant(step, orders, fitError), hinf);
             } catch (const std::exception& e) {
                 result.stopReason = "D-K step " + std::to_string(iteration) + " failed: " + e.what();
                 return result;
             }
-            const double previousBest = result.mu;
+            // The objective is mixed mu when the steps are weighted towards it, complex mu otherwise.
+            const auto best = [&] { return options_.weightTowardsMixedMu ? result.bestMixedMu : result.mu; };
+            const double previousBest = best();
             record(result, iteration, step, orders, fitError, started);
-            if (previousBest - result.mu < options_.relativeImprovement * previousBest) {
+            if (previousBest - best() < options_.relativeImprovement * previousBest) {
                 result.stopReason = "peak mu improved by less than the relative tolerance";
                 return result;
             }
@@ -126,14 +130,18 @@ private:
         step.stable = spectralAbscissa(closed.lft().A) < 0.0;
         if (!step.stable) throw std::runtime_error("the controller does not stabilise the unscaled plant");
         step.complexMu = robustPerformance(closed, options_.frequencies, RealParameters::AsComplex, false);
-        if (options_.evaluateMixedMu)
-            step.mixedMu = robustPerformance(closed, options_.frequencies, RealParameters::AsReal, false).peakUpper;
+        if (options_.evaluateMixedMu) {
+            step.mixed = robustPerformance(closed, options_.frequencies, RealParameters::AsReal, false);
+            step.mixedMu = step.mixed.peakUpper;
+        }
         return step;
     }
 
     // D-step: the upper bound's D of each uncertainty block relative to the performance block,
-    // fitted over the grid; the plant becomes diag(D, I) P diag(D^-1, I).
-    lti::StateSpace scaledPlant(const MuAnalysis& mu, std::vector<int>& orders, double& fitError) const {
+    // fitted over the grid; the plant becomes diag(D, I) P diag(D^-1, I) (diag(w D, w I, I) on the
+    // left when weighted towards mixed mu).
+    lti::StateSpace scaledPlant(const Step& previous, std::vector<int>& orders, double& fitError) const {
+        const MuAnalysis& mu = previous.complexMu;
         const auto offsets = blockOffsets(cover_);
         const Index performanceRow = structureSize(cover_);
         std::vector<lti::StateSpace> left, right;
@@ -158,8 +166,29 @@ private:
         }
         const lti::StateSpace& P = plant_.lft();
         const Index d = plant_.deltaChannels();
+        std::vector<lti::StateSpace> outputScales = left;
+        Index unscaledOutputs = P.outputCount() - d;
+        if (options_.weightTowardsMixedMu) {
+            // w(j omega) ~ mixed mu / complex mu: the K-step's norm then tracks mixed mu.
+            std::vector<double> ratio;
+            for (std::size_t k = 0; k < mu.points.size(); ++k) {
+                ratio.push_back(previous.mixed.points[k].upper / mu.points[k].upper);
+                if (!(ratio.back() > 0.0) || !std::isfinite(ratio.back()))
+                    throw std::runtime_error("dkIteration: mixed mu is zero or not finite where complex mu is not");
+            }
+            ratio.insert(ratio.begin(), fitGrid_.below, ratio.front());
+            ratio.insert(ratio.end(), fitGrid_.above, ratio.back());
+            const MagnitudeFit w = fitMagnitudeUpToOrder(fitGrid_.frequencies, ratio, options_.maxScalingOrder,
+                                                         options_.scalingFitTolerance, fitWeights(previous.mixed));
+            orders.push_back(w.order);
+            fitError = std::max(fitError, w.maxLog10Error);
+            for (auto& s : outputScales) s = lti::series(s, w.system);
+            const Index errors = P.outputCount() - d - ny_;
+            for (Index i = 0; i < errors; ++i) outputScales.push_back(w.system);
+            unscaledOutputs = ny_;
+        }
         lti::StateSpace scaled = lti::series(lti::series(diagonalScaling(right, P.inputCount() - d), P),
-                                             diagonalScaling(left, P.outputCount() - d));
+                                             diagonalScaling(outputScales, unscaledOutputs));
         scaled.inputs = P.inputs;
         scaled.outputs = P.outputs;
         return scaled;

@@ -19,6 +19,11 @@ struct DkOptions {
     int maxScalingOrder = 4;          // order of each fitted D-scale, at most
     double scalingFitTolerance = 0.05;  // max log10 error accepted before trying a higher order
     bool evaluateMixedMu = true;      // mixed upper bound of each iteration's controller
+    // Towards mixed mu (a mu-K weighting of the complex D-K step, not a D-G-K synthesis): each
+    // K-step's errors and Delta outputs are also weighted by a fit of mixed mu / complex mu over
+    // frequency, so that the H-infinity step works where the real parameters leave mu high; the
+    // iteration then stops on the best mixed mu. Requires evaluateMixedMu.
+    bool weightTowardsMixedMu = false;
     HinfOptions hinf;
 };
 
@@ -29,7 +34,9 @@ struct DkIterationLog {
     double mixedMuPeak = 0.0;       // mixed upper bound (0 when not evaluated)
     double gamma = 0.0;             // verified gamma of the K-step on the scaled plant
     int controllerOrder = 0;
-    std::vector<int> scalingOrders;  // order of the fitted D of each uncertainty block used in this K-step
+    // Order of the fitted D of each uncertainty block used in this K-step (then of the mixed-mu
+    // weight, when weighted towards mixed mu).
+    std::vector<int> scalingOrders;
     double scalingFitError = 0.0;   // worst weighted max log10 error of those fits
     bool closedLoopStable = false;  // nominal closed loop, checked on the unscaled plant
     double seconds = 0.0;           // K-step, analysis and the following D-step

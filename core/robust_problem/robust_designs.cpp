@@ -18,10 +18,11 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 constexpr double kFallbackMuRatio = 1.02;
 
 // One DK iteration; its failure as text, so that the study goes on without that design.
-void runDk(const robust::UncertainSystem& plant, const std::vector<double>& frequencies, robust::DkResult& result,
-           double& seconds, std::string& failure) {
+void runDk(const robust::UncertainSystem& plant, const std::vector<double>& frequencies, bool towardsMixedMu,
+           robust::DkResult& result, double& seconds, std::string& failure) {
     robust::DkOptions options;
     options.frequencies = frequencies;
+    options.weightTowardsMixedMu = towardsMixedMu;
     const auto start = Clock::now();
     try {
         result = robust::dkIteration(plant, kMeasurements, kControls, options);
@@ -40,15 +41,16 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     d.hinf = robust_problem::designHinf(nominal);
     d.controllers.push_back({"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds});
 
-    runDk(uncertain, frequencies, d.dk, d.dkSeconds, d.dkFailure);
-    if (d.dkFailure.empty()) {
+    runDk(uncertain, frequencies, false, d.dk, d.dkSeconds, d.dkFailure);
+    if (d.dkFailure.empty())
         d.controllers.push_back(
             {"mu_complex", "complex mu (DK)", "MuController", namedForThePlant(d.dk.controller), d.dkSeconds});
-        d.controllers.push_back({"mu_mixed", "mixed mu (DK, lowest mixed mu)", "MixedMuController",
-                                 namedForThePlant(d.dk.bestMixedController), d.dkSeconds});
-    }
-    const lti::StateSpace& full = d.dkFailure.empty() ? d.dk.bestMixedController : d.hinf.synthesis.controller;
-    const std::string fullName = d.dkFailure.empty() ? "mixed mu" : "H-infinity (no DK controller)";
+    runDk(uncertain, frequencies, true, d.dkMixed, d.dkMixedSeconds, d.dkMixedFailure);
+    if (d.dkMixedFailure.empty())
+        d.controllers.push_back({"mu_mixed", "mixed mu (DK weighted towards mixed mu)", "MixedMuController",
+                                 namedForThePlant(d.dkMixed.bestMixedController), d.dkMixedSeconds});
+    const lti::StateSpace& full = d.dkMixedFailure.empty() ? d.dkMixed.bestMixedController : d.hinf.synthesis.controller;
+    const std::string fullName = d.dkMixedFailure.empty() ? "mixed mu" : "H-infinity (no mixed-mu controller)";
 
     const auto reductionStart = Clock::now();
     d.reduction = reductionCurve(uncertain, full, frequencies);
@@ -67,7 +69,7 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     d.controllers.push_back({"reduced", fullName + " reduced to order " + std::to_string(reduced.states()),
                              "MixedMuReducedController", namedForThePlant(reduced), secondsSince(reductionStart)});
 
-    runDk(uncertainWithForceTerms, frequencies, d.dkWithForceTerms, d.dkWithForceTermsSeconds, d.dkWithForceTermsFailure);
+    runDk(uncertainWithForceTerms, frequencies, false, d.dkWithForceTerms, d.dkWithForceTermsSeconds, d.dkWithForceTermsFailure);
     if (d.dkWithForceTermsFailure.empty())
         d.controllers.push_back({"mu_force_terms", "complex mu (DK), accelerations with force terms",
                                  "MuForceTermsController", namedForThePlant(d.dkWithForceTerms.controller),

@@ -1,5 +1,5 @@
-// The robust study's controllers: nominal H-infinity, complex mu by DK iteration, the DK
-// controller of lowest mixed mu, and the smallest balanced truncation of the latter that keeps
+// The robust study's controllers: nominal H-infinity, complex mu by DK iteration, mixed mu by
+// DK weighted towards mixed mu, and the smallest balanced truncation of the latter that keeps
 // robust performance; each timed and named for the plant (am2, am3 -> u).
 #pragma once
 
@@ -27,9 +27,14 @@ struct RobustDesigns {
     robust_problem::HinfDesign hinf;
     robust::DkResult dk;
     double dkSeconds = 0.0;
-    // Why the DK iteration gave no controller (empty when it did): the study then goes on with
-    // H-infinity alone and reduces that controller instead.
+    // Why the complex DK iteration gave no controller (empty when it did): the study goes on
+    // without that design.
     std::string dkFailure;
+    // DK weighted towards mixed mu (DkOptions::weightTowardsMixedMu): the mixed-mu design, which
+    // is reduced. Without it the H-infinity controller is reduced instead.
+    robust::DkResult dkMixed;
+    double dkMixedSeconds = 0.0;
+    std::string dkMixedFailure;
     // DK on the plant with the accelerations as the plant unit measures them (the force on cart 3
     // reaches am3), which Annex A's model leaves out.
     robust::DkResult dkWithForceTerms;

@@ -11,8 +11,8 @@ add_custom_command(OUTPUT ${design_dir}/hinf.json
   DEPENDS avcosim-robust-design ${structure}
   COMMENT "Designing the H-infinity controller of the robust study"
   VERBATIM)
-# One run gives the four mu designs (two DK iterations: Annex A's model, and the accelerations with
-# their force terms).
+# One run gives the four mu designs (three DK iterations: complex and towards mixed mu on Annex A's
+# model, and complex on the accelerations with their force terms).
 set(mu_designs mu_complex mu_mixed reduced mu_force_terms)
 list(TRANSFORM mu_designs PREPEND ${design_dir}/)
 list(TRANSFORM mu_designs APPEND .json)
@@ -37,7 +37,7 @@ add_lti_controller_fmu(MuController
   RESOURCE_DEPENDS robust_mu_designs)
 add_lti_controller_fmu(MixedMuController
   GUID "{4e9a1c6d-0b83-47f2-a5d9-8c3f6e2b1d70}"
-  DESCRIPTION "DK controller of lowest mixed mu in the robust study (am2, am3 -> u), exact over each communication step"
+  DESCRIPTION "Mixed mu controller of the robust study by DK iteration weighted towards mixed mu (am2, am3 -> u), exact over each communication step"
   CONTROLLER_FILE mu_mixed.json
   RESOURCES ${design_dir}/mu_mixed.json
   RESOURCE_DEPENDS robust_mu_designs)

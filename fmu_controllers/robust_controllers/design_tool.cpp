@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
                 robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, robust_problem::analysisGrid(P));
             printDkLog(designs.dk);
             if (!designs.dkFailure.empty()) throw std::runtime_error("DK iteration failed: " + designs.dkFailure);
+            std::printf("  weighted towards mixed mu:\n");
+            printDkLog(designs.dkMixed);
+            if (!designs.dkMixedFailure.empty())
+                throw std::runtime_error("DK iteration towards mixed mu failed: " + designs.dkMixedFailure);
             std::printf("  with the force terms in the accelerations:\n");
             printDkLog(designs.dkWithForceTerms);
             if (!designs.dkWithForceTermsFailure.empty())

@@ -89,12 +89,33 @@ TEST(DkIteration, DScalingImprovesMuOnThisProblem) {
                     e.mixedMuPeak, e.gamma, e.controllerOrder, e.scalingFitError, e.seconds);
 }
 
+// Weighted towards mixed mu, the iteration's best mixed mu is no worse than its first controller's,
+// and the reported figure is the mixed mu recomputed for the returned controller.
+TEST(DkIteration, WeightedTowardsMixedMuNeverWorseInMixedMu) {
+    const UncertainSystem plant = smallPlant();
+    DkOptions options = smallOptions();
+    options.weightTowardsMixedMu = true;
+    const DkResult dk = dkIteration(plant, 1, 1, options);
+    ASSERT_GE(dk.log.size(), 2u);
+    EXPECT_LE(dk.bestMixedMu, dk.log.front().mixedMuPeak);
+    const UncertainSystem closed = plant.closeLoop(dk.bestMixedController, 1, 1);
+    ASSERT_TRUE(lti::isStable(closed.lft()));
+    const MuAnalysis mixed = robustPerformance(closed, options.frequencies, RealParameters::AsReal, false);
+    EXPECT_NEAR(mixed.peakUpper, dk.bestMixedMu, 1e-9 * dk.bestMixedMu);
+    for (const auto& entry : dk.log)
+        if (entry.iteration > 0) EXPECT_EQ(entry.scalingOrders.size(), 3u) << "two D fits and the mixed-mu weight";
+}
+
 TEST(DkIteration, InconsistentOptionsAreRefused) {
     DkOptions o = smallOptions();
     o.frequencies.clear();
     EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
     o = smallOptions();
     o.maxIterations = -1;
+    EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
+    o = smallOptions();
+    o.weightTowardsMixedMu = true;
+    o.evaluateMixedMu = false;
     EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
     o = smallOptions();
     std::swap(o.frequencies.front(), o.frequencies.back());

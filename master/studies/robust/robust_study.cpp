@@ -110,6 +110,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
 
     const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, grid);
     writeDkLog(designs.dk, folder / "dk_log.csv");
+    writeDkLog(designs.dkMixed, folder / "dk_log_mixed.csv");
     writeDkLog(designs.dkWithForceTerms, folder / "dk_log_force_terms.csv");
     writeReductionCurve(designs.reduction, folder / "reduction_curve.csv");
 
@@ -135,6 +136,11 @@ void runRobustStudy(const std::filesystem::path& folder) {
     metrics["mu_complex"]["dk_iterations"] = designs.dk.log.size();
     metrics["mu_complex"]["dk_stop_reason"] = designs.dk.stopReason;
     metrics["mu_complex"]["dk_log"] = "dk_log.csv";
+    if (!designs.dkMixedFailure.empty()) metrics["mu_mixed"]["dk_failure"] = designs.dkMixedFailure;
+    metrics["mu_mixed"]["dk_seconds"] = designs.dkMixedSeconds;
+    metrics["mu_mixed"]["dk_iterations"] = designs.dkMixed.log.size();
+    metrics["mu_mixed"]["dk_stop_reason"] = designs.dkMixed.stopReason;
+    metrics["mu_mixed"]["dk_log"] = "dk_log_mixed.csv";
     if (!designs.dkWithForceTermsFailure.empty())
         metrics["mu_force_terms"]["dk_failure"] = designs.dkWithForceTermsFailure;
     metrics["mu_force_terms"]["dk_seconds"] = designs.dkWithForceTermsSeconds;
@@ -275,11 +281,12 @@ void runRobustStudy(const std::filesystem::path& folder) {
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
         "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + " with " +
         figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
-        " with " + figure("mu_mixed", "order") + "; this DK iteration fits complex D scales only and picks, among its iterations, the controller of lowest "
-        "mixed mu: it is not a D-G mixed synthesis, and MATLAB's dksyn uses other grids and fits); reduced order 8 "
+        " with " + figure("mu_mixed", "order") + "; a DK iteration on complex D scales whose K-steps are also weighted by "
+        "a fit of mixed mu / complex mu over frequency (dk_log_mixed.csv): a mu-K weighting, not a D-G-K synthesis, "
+        "and MATLAB's dksyn uses other grids and fits); reduced order 8 "
         "with 0.9796 (here order " + figure("reduced", "order") + " with " + figure("reduced", "mu_upper") + "; " +
-        designs.reducedChoice + ")." + (designs.dkFailure.empty() ? "" : " DK iteration failed: " + designs.dkFailure +
-        "; the study ran with H-infinity only and reduced that controller.") + " The study fed both noise weights "
+        designs.reducedChoice + ")." + (designs.dkMixedFailure.empty() ? "" : " DK iteration towards mixed mu failed: " +
+        designs.dkMixedFailure + "; the study reduced the H-infinity controller instead.") + " The study fed both noise weights "
         "from one input; that plant has a rank-1 D21 and needs regularisation (1e-3): gamma " +
         fixed(metrics["hinf_shared_noise"]["gamma"]) + ".");
     report.addParagraph(
