@@ -2,7 +2,7 @@
 // ThreeCartPlant and each packed controller of the study), 100 s at h = 0.01 s, against what the
 // linear loop of the plant unit's own model predicts: where that loop is stable, x2 stays bounded
 // and below the open loop's RMS; where it is unstable, the co-simulation diverges too.
-#include "lti/stability.hpp"
+#include "robust/stability.hpp"
 #include "lti/state_space_json.hpp"
 #include "recorder/csv_table.hpp"
 #include "robust_loop_system.hpp"
@@ -38,7 +38,7 @@ double physicalLoopAbscissa(const PackedController& controller, const Corner& c)
     parameters[0].apply(structure, c.k);
     parameters[1].apply(structure, c.b);
     const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + controller.design + ".json");
-    return lti::poles(robust_problem::physicalDisturbanceLoop(structure, K)).real().maxCoeff();
+    return robust::spectralAbscissa(robust_problem::physicalDisturbanceLoop(structure, K).A);
 }
 
 class CornerCosimulation : public ::testing::TestWithParam<std::tuple<PackedController, Corner>> {};

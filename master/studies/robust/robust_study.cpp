@@ -5,8 +5,8 @@
 #include "robust_problem/robust_designs.hpp"
 #include "robust_loop_system.hpp"
 
-#include "lti/stability.hpp"
 #include "robust/frequency_response.hpp"
+#include "robust/stability.hpp"
 #include "lti/state_space_json.hpp"
 #include "robust_problem/disturbance_loop.hpp"
 #include "model/structure_loader.hpp"
@@ -167,7 +167,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
         writeMuCsv(r, folder / ("mu_" + c.key + ".csv"));
         const WorstCaseRealisation worst = realiseWorstCase(r.worstCase, springs);
         const double physicalAbscissa =
-            lti::poles(robust_problem::physicalDisturbanceLoop(structure, c.controller)).real().maxCoeff();
+            robust::spectralAbscissa(robust_problem::physicalDisturbanceLoop(structure, c.controller).A);
         realisationNotes.push_back("- " + c.title + ": worst case at " + fixed(r.worstCase.frequency) +
                                    " rad/s (predicted gain " + fixed(r.worstCase.predictedGain) + ", realised LFT gain " +
                                    fixed(r.worstCase.realizedGain) + "); as plant parameters: " + worst.note);
