@@ -10,6 +10,7 @@ add_library(avcosim_robust STATIC
   block_structure.cpp
   mu_upper_bound.cpp
   mu_lower_bound.cpp
+  parallel_for.cpp
   mu_analysis.cpp
   uncertain_system.cpp
   robust_margins.cpp
@@ -20,4 +21,4 @@ add_library(avcosim_robust STATIC
   model_reduction.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot)
+target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot Threads::Threads)

@@ -3,6 +3,7 @@
 #include "frequency_response.hpp"
 #include "mu_lower_bound.hpp"
 #include "mu_upper_bound.hpp"
+#include "parallel_for.hpp"
 #include "stability.hpp"
 
 #include <cmath>
@@ -21,13 +22,16 @@ MuAnalysis muAnalysis(const lti::StateSpace& M, const BlockStructure& blocks, co
     if (spectralAbscissa(M.A) >= 0.0)
         throw std::invalid_argument("muAnalysis: M is unstable, so the nominal loop is not stable and mu is meaningless");
     if (frequencies.empty()) throw std::invalid_argument("muAnalysis: no frequencies");
+    for (const double omega : frequencies)
+        if (!(omega >= 0.0)) throw std::invalid_argument("muAnalysis: negative or NaN frequency");
     const FrequencyResponse response(M);
     MuAnalysis result;
-    for (const double omega : frequencies) {
-        if (!(omega >= 0.0)) throw std::invalid_argument("muAnalysis: negative or NaN frequency");
-        const Eigen::MatrixXcd Mw = response.at(omega);
-        MuAtFrequency point;
-        point.frequency = omega;
+    result.points.resize(frequencies.size());
+    // The frequencies are independent; AB13MD keeps no state between calls.
+    parallelFor(frequencies.size(), [&](std::size_t i) {
+        MuAtFrequency& point = result.points[i];
+        point.frequency = frequencies[i];
+        const Eigen::MatrixXcd Mw = response.at(point.frequency);
         MuUpperBound upper = muUpperBound(Mw, blocks);
         point.upper = upper.bound;
         point.d = std::move(upper.d);
@@ -37,15 +41,16 @@ MuAnalysis muAnalysis(const lti::StateSpace& M, const BlockStructure& blocks, co
             point.lower = lower.bound;
             point.perturbation = std::move(lower.perturbation);
         }
+    });
+    for (const MuAtFrequency& point : result.points) {
         if (point.upper > result.peakUpper) {
             result.peakUpper = point.upper;
-            result.peakUpperFrequency = omega;
+            result.peakUpperFrequency = point.frequency;
         }
         if (point.lower > result.peakLower) {
             result.peakLower = point.lower;
-            result.peakLowerFrequency = omega;
+            result.peakLowerFrequency = point.frequency;
         }
-        result.points.push_back(std::move(point));
     }
     return result;
 }

@@ -3,6 +3,7 @@
 #include "frequency_response.hpp"
 #include "mu_lower_bound.hpp"
 #include "mu_upper_bound.hpp"
+#include "parallel_for.hpp"
 #include "perturbation_realization.hpp"
 #include "robust_margins.hpp"
 #include "stability.hpp"
@@ -140,24 +141,29 @@ WorstCase worstCaseGain(const UncertainSystem& closedLoop, const std::vector<dou
 
     WorstCase result;
     result.frequencies = frequencies;
-    std::vector<double> ranking;
-    for (const double w : frequencies) {
-        const SkewedProblem p = problemAt(w);
-        result.upperBounds.push_back(upperGain(p, options));
-        result.gainUpperBound = std::max(result.gainUpperBound, result.upperBounds.back());
+    result.upperBounds.resize(frequencies.size());
+    std::vector<double> ranking(frequencies.size());
+    parallelFor(frequencies.size(), [&](std::size_t i) {
+        const SkewedProblem p = problemAt(frequencies[i]);
+        result.upperBounds[i] = upperGain(p, options);
         // Where the bound is infinite, rank by how far robust stability fails.
-        ranking.push_back(std::isfinite(result.upperBounds.back())
-                              ? result.upperBounds.back()
-                              : options.maxGain * (1.0 + muUpperBound(p.uncertaintyPart(), p.uncertaintyBlocks()).bound));
-    }
+        ranking[i] = std::isfinite(result.upperBounds[i])
+                         ? result.upperBounds[i]
+                         : options.maxGain * (1.0 + muUpperBound(p.uncertaintyPart(), p.uncertaintyBlocks()).bound);
+    });
+    for (const double bound : result.upperBounds) result.gainUpperBound = std::max(result.gainUpperBound, bound);
+    const std::vector<std::size_t> candidates = highestPeaks(ranking, options.candidateFrequencies);
+    std::vector<Certified> certified(candidates.size());
+    parallelFor(candidates.size(), [&](std::size_t c) {
+        const std::size_t i = candidates[c];
+        certified[c] = lowerGain(problemAt(frequencies[i]), d, result.upperBounds[i], options);
+    });
     Certified best{-1.0, {}};
-    for (const std::size_t i : highestPeaks(ranking, options.candidateFrequencies)) {
-        Certified c = lowerGain(problemAt(frequencies[i]), d, result.upperBounds[i], options);
-        if (c.gain > best.gain) {
-            best = std::move(c);
-            result.frequency = frequencies[i];
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+        if (certified[c].gain > best.gain) {
+            best = std::move(certified[c]);
+            result.frequency = frequencies[candidates[c]];
         }
-    }
     result.predictedGain = best.gain;
     result.normalizedDelta = best.delta;
     result.destabilizing = !std::isfinite(best.gain);
