@@ -10,21 +10,41 @@
 
 namespace avcosim::robust_problem {
 
+namespace {
+
+ReducedOrderPoint evaluateOrder(const robust::UncertainSystem& plant, const lti::StateSpace& controller, int order,
+                                const std::vector<double>& frequencies) {
+    const lti::StateSpace reduced = robust::reduceOrder(controller, order);
+    const robust::UncertainSystem loop = plant.closeLoop(reduced, kMeasurements, kControls);
+    ReducedOrderPoint point{order, std::numeric_limits<double>::infinity(), lti::isStable(loop.nominal())};
+    if (point.stable)
+        point.muUpper = robust::robustPerformance(loop, frequencies, robust::RealParameters::AsReal, false).peakUpper;
+    return point;
+}
+
+bool robust(const ReducedOrderPoint& p) { return p.stable && p.muUpper < 1.0; }
+
+}  // namespace
+
 ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::StateSpace& controller,
-                              const std::vector<double>& frequencies) {
-    using robust_problem::kControls;
-    using robust_problem::kMeasurements;
+                              const std::vector<double>& frequencies, ReductionSweep sweep) {
     ReductionCurve curve;
+    const int full = static_cast<int>(controller.states());
     // Balanced truncation keeps the unstable part whole: no order below its size exists.
-    const int unstable = robust::balancedTruncation(controller, static_cast<int>(controller.states())).unstableStates;
-    for (int order = static_cast<int>(controller.states()); order >= std::max(1, unstable); --order) {
-        const lti::StateSpace reduced = robust::reduceOrder(controller, order);
-        const robust::UncertainSystem loop = plant.closeLoop(reduced, kMeasurements, kControls);
-        ReducedOrderPoint point{order, std::numeric_limits<double>::infinity(), lti::isStable(loop.nominal())};
-        if (point.stable)
-            point.muUpper = robust::robustPerformance(loop, frequencies, robust::RealParameters::AsReal, false).peakUpper;
-        if (point.stable && point.muUpper < 1.0) curve.smallestRobustOrder = order;
-        curve.points.push_back(point);
+    const int lowest = std::max(1, robust::balancedTruncation(controller, full).unstableStates);
+    if (sweep == ReductionSweep::EveryOrder) {
+        for (int order = full; order >= lowest; --order) {
+            curve.points.push_back(evaluateOrder(plant, controller, order, frequencies));
+            if (robust(curve.points.back())) curve.smallestRobustOrder = order;
+        }
+        return curve;
+    }
+    for (int order = lowest; order <= full; ++order) {
+        curve.points.insert(curve.points.begin(), evaluateOrder(plant, controller, order, frequencies));
+        if (robust(curve.points.front())) {
+            curve.smallestRobustOrder = order;
+            break;
+        }
     }
     return curve;
 }

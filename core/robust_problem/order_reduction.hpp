@@ -1,4 +1,4 @@
-// Robust performance of a controller reduced by balanced truncation to every order, and the
+// Robust performance of a controller reduced by balanced truncation, order by order, and the
 // smallest order that keeps robust performance (mixed mu upper bound < 1).
 #pragma once
 
@@ -16,14 +16,20 @@ struct ReducedOrderPoint {
 };
 
 struct ReductionCurve {
-    // From the full order down to 1 (or to the number of unstable controller poles, which
-    // balanced truncation keeps).
+    // From the highest order evaluated down to the lowest (1, or the number of unstable
+    // controller poles, which balanced truncation keeps).
     std::vector<ReducedOrderPoint> points;
     std::optional<int> smallestRobustOrder;  // smallest order with a stable loop and mu < 1
 };
 
-// plant: the uncertain generalized plant; controller: m1, m2 -> u (any names).
+enum class ReductionSweep {
+    EveryOrder,         // from the full order down to the lowest: the whole curve
+    UpToSmallestRobust  // from the lowest order up, stopping at the first with mu < 1
+};
+
+// plant: the uncertain generalized plant; controller: m1, m2 -> u (any names). Both sweeps find
+// the same smallest robust order; the second evaluates only the orders up to it.
 ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::StateSpace& controller,
-                              const std::vector<double>& frequencies);
+                              const std::vector<double>& frequencies, ReductionSweep sweep = ReductionSweep::EveryOrder);
 
 }  // namespace avcosim::robust_problem

@@ -17,63 +17,100 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 // When no reduced order keeps mu < 1: the smallest order within this factor of the full order's mu.
 constexpr double kFallbackMuRatio = 1.02;
 
-// One DK iteration; its failure as text, so that the study goes on without that design.
-void runDk(const robust::UncertainSystem& plant, const std::vector<double>& frequencies, bool towardsMixedMu,
-           robust::DkResult& result, double& seconds, std::string& failure) {
+void runDk(DkRun& run, const robust::UncertainSystem& plant, const std::vector<double>& frequencies) {
     robust::DkOptions options;
     options.frequencies = frequencies;
-    options.weightTowardsMixedMu = towardsMixedMu;
+    options.weightTowardsMixedMu = run.towardsMixedMu;
     const auto start = Clock::now();
     try {
-        result = robust::dkIteration(plant, kMeasurements, kControls, options);
+        run.result = robust::dkIteration(plant, kMeasurements, kControls, options);
     } catch (const std::exception& e) {
-        failure = e.what();
+        run.failure = e.what();
     }
-    seconds = secondsSince(start);
+    run.seconds = secondsSince(start);
+}
+
+const lti::StateSpace& designed(const DkRun& run) {
+    return run.towardsMixedMu ? run.result.bestMixedController : run.result.controller;
+}
+
+std::string describe(const DkRun& run) {
+    return std::string(run.towardsMixedMu ? "mixed mu (DK weighted towards mixed mu)" : "complex mu (DK)") +
+           (run.model == AccelerationModel::WithForceTerms ? ", accelerations with force terms" : "");
+}
+
+// Truncates `full` to the order `reduction.sweep` finds; the controller it gives.
+lti::StateSpace reduce(ReducedDesign& reduction, const robust::UncertainSystem& plant, const lti::StateSpace& full,
+                       const std::vector<double>& frequencies) {
+    reduction.curve = reductionCurve(plant, full, frequencies, reduction.sweep);
+    if (reduction.curve.smallestRobustOrder) {
+        reduction.order = *reduction.curve.smallestRobustOrder;
+        reduction.choice = "smallest order with mixed mu < 1";
+    } else {
+        const double fullMu = reduction.curve.points.front().muUpper;
+        reduction.order = reduction.curve.points.front().order;
+        for (const auto& p : reduction.curve.points)
+            if (p.stable && p.muUpper <= kFallbackMuRatio * fullMu) reduction.order = std::min(reduction.order, p.order);
+        reduction.choice = "no order reaches mixed mu < 1 (the full order has " + std::to_string(fullMu) +
+                           "): smallest order within 2% of the full order's mu";
+    }
+    return robust::reduceOrder(full, reduction.order);
 }
 
 }  // namespace
 
+const StudyController* RobustDesigns::find(const std::string& key) const {
+    const auto it = std::find_if(controllers.begin(), controllers.end(), [&](const auto& c) { return c.key == key; });
+    return it == controllers.end() ? nullptr : &*it;
+}
+
 RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robust::UncertainSystem& uncertain,
                                       const robust::UncertainSystem& uncertainWithForceTerms,
                                       const std::vector<double>& frequencies) {
+    using Model = AccelerationModel;
     RobustDesigns d;
     d.hinf = robust_problem::designHinf(nominal);
     d.controllers.push_back({"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds});
-
-    runDk(uncertain, frequencies, false, d.dk, d.dkSeconds, d.dkFailure);
-    if (d.dkFailure.empty())
-        d.controllers.push_back(
-            {"mu_complex", "complex mu (DK)", "MuController", namedForThePlant(d.dk.controller), d.dkSeconds});
-    runDk(uncertain, frequencies, true, d.dkMixed, d.dkMixedSeconds, d.dkMixedFailure);
-    if (d.dkMixedFailure.empty())
-        d.controllers.push_back({"mu_mixed", "mixed mu (DK weighted towards mixed mu)", "MixedMuController",
-                                 namedForThePlant(d.dkMixed.bestMixedController), d.dkMixedSeconds});
-    const lti::StateSpace& full = d.dkMixedFailure.empty() ? d.dkMixed.bestMixedController : d.hinf.synthesis.controller;
-    const std::string fullName = d.dkMixedFailure.empty() ? "mixed mu" : "H-infinity (no mixed-mu controller)";
-
-    const auto reductionStart = Clock::now();
-    d.reduction = reductionCurve(uncertain, full, frequencies);
-    const double fullMu = d.reduction.points.front().muUpper;
-    if (d.reduction.smallestRobustOrder) {
-        d.reducedOrder = *d.reduction.smallestRobustOrder;
-        d.reducedChoice = "smallest order with mixed mu < 1";
-    } else {
-        d.reducedOrder = d.reduction.points.front().order;
-        for (const auto& p : d.reduction.points)
-            if (p.stable && p.muUpper <= kFallbackMuRatio * fullMu) d.reducedOrder = std::min(d.reducedOrder, p.order);
-        d.reducedChoice = "no order reaches mixed mu < 1 (the full order has " + std::to_string(fullMu) +
-                          "): smallest order within 2% of the full order's mu";
+    const auto dkRun = [](const char* key, const char* unit, const char* log, Model model, bool towardsMixedMu) {
+        return DkRun{.key = key, .unitName = unit, .logFile = log, .model = model, .towardsMixedMu = towardsMixedMu};
+    };
+    d.dkRuns = {dkRun("mu_complex", "MuController", "dk_log.csv", Model::Study, false),
+                dkRun("mu_mixed", "MixedMuController", "dk_log_mixed.csv", Model::Study, true),
+                dkRun("mu_force_terms", "MuForceTermsController", "dk_log_force_terms.csv", Model::WithForceTerms, false),
+                dkRun("mu_mixed_force_terms", "MixedMuForceTermsController", "dk_log_mixed_force_terms.csv",
+                      Model::WithForceTerms, true)};
+    const auto plantOf = [&](Model model) -> const robust::UncertainSystem& {
+        return model == Model::WithForceTerms ? uncertainWithForceTerms : uncertain;
+    };
+    for (DkRun& run : d.dkRuns) {
+        runDk(run, plantOf(run.model), frequencies);
+        if (run.failure.empty())
+            d.controllers.push_back({run.key, describe(run), run.unitName, namedForThePlant(designed(run)), run.seconds,
+                                     run.model});
     }
-    const lti::StateSpace reduced = robust::reduceOrder(full, d.reducedOrder);
-    d.controllers.push_back({"reduced", fullName + " reduced to order " + std::to_string(reduced.states()),
-                             "MixedMuReducedController", namedForThePlant(reduced), secondsSince(reductionStart)});
 
-    runDk(uncertainWithForceTerms, frequencies, false, d.dkWithForceTerms, d.dkWithForceTermsSeconds, d.dkWithForceTermsFailure);
-    if (d.dkWithForceTermsFailure.empty())
-        d.controllers.push_back({"mu_force_terms", "complex mu (DK), accelerations with force terms",
-                                 "MuForceTermsController", namedForThePlant(d.dkWithForceTerms.controller),
-                                 d.dkWithForceTermsSeconds, AccelerationModel::WithForceTerms});
+    // Annex A's model: the whole curve, of the mixed design (of H-infinity when DK gave none).
+    // With the force terms: only up to the smallest robust order, to keep the build short.
+    d.reductions = {
+        {.key = "reduced", .unitName = "MixedMuReducedController", .of = "mu_mixed", .curveFile = "reduction_curve.csv",
+         .model = Model::Study, .sweep = ReductionSweep::EveryOrder},
+        {.key = "reduced_force_terms", .unitName = "MixedMuForceTermsReducedController", .of = "mu_mixed_force_terms",
+         .curveFile = "reduction_curve_force_terms.csv", .model = Model::WithForceTerms,
+         .sweep = ReductionSweep::UpToSmallestRobust}};
+    for (ReducedDesign& reduction : d.reductions) {
+        const auto run = std::find_if(d.dkRuns.begin(), d.dkRuns.end(), [&](const auto& r) { return r.key == reduction.of; });
+        const bool fromDk = run->failure.empty();
+        if (!fromDk && reduction.model == Model::WithForceTerms) continue;  // no H-infinity design on that model
+        if (!fromDk) reduction.of = "hinf";
+        const lti::StateSpace& full = fromDk ? designed(*run) : d.hinf.synthesis.controller;
+        const auto start = Clock::now();
+        const lti::StateSpace reduced = reduce(reduction, plantOf(reduction.model), full, frequencies);
+        d.controllers.push_back({reduction.key,
+                                 (fromDk ? describe(*run) : std::string("H-infinity (no mixed-mu controller)")) +
+                                     " reduced to order " + std::to_string(reduced.states()),
+                                 reduction.unitName, namedForThePlant(reduced), secondsSince(start), reduction.model});
+    }
+    std::erase_if(d.reductions, [](const ReducedDesign& r) { return r.curve.points.empty(); });
     return d;
 }
 

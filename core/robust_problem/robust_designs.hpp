@@ -1,6 +1,9 @@
-// The robust study's controllers: nominal H-infinity, complex mu by DK iteration, mixed mu by
-// DK weighted towards mixed mu, and the smallest balanced truncation of the latter that keeps
-// robust performance; each timed and named for the plant (am2, am3 -> u).
+// The robust study's controllers, each timed and named for the plant (am2, am3 -> u):
+// - on Annex A's model: nominal H-infinity, complex mu by DK iteration, mixed mu by DK weighted
+//   towards mixed mu, and the smallest balanced truncation of the latter that keeps robust
+//   performance (from the whole mu-vs-order curve);
+// - on the accelerations as the plant unit measures them (the actuator force reaches am3): the
+//   same complex and mixed DK designs, and the smallest robust truncation of the mixed one.
 #pragma once
 
 #include "robust_problem/order_reduction.hpp"
@@ -14,39 +17,49 @@
 namespace avcosim::robust_problem {
 
 struct StudyController {
-    std::string key;             // hinf, mu_complex, mu_mixed, reduced: metrics.json and file names
+    std::string key;             // hinf, mu_complex, mu_mixed, reduced, ...: metrics.json and file names
     std::string title;           // for tables and plots
     std::string unitName;        // its own FMU
     lti::StateSpace controller;  // am2, am3 -> u
-    double seconds = 0.0;        // design time (reduced: the whole order sweep)
+    double seconds = 0.0;        // design time (reduced: the order sweep)
     // The design model it was made on (and is analysed on).
     AccelerationModel model = AccelerationModel::Study;
 };
 
+// One DK iteration of the study.
+struct DkRun {
+    std::string key;       // the controller it gives (a StudyController key)
+    std::string unitName;  // the controller's own FMU
+    std::string logFile;   // its log in results/robust
+    AccelerationModel model = AccelerationModel::Study;
+    bool towardsMixedMu = false;  // DkOptions::weightTowardsMixedMu
+    robust::DkResult result{};
+    double seconds = 0.0;
+    // Why it gave no controller (empty when it did): the study goes on without that design.
+    std::string failure{};
+};
+
+// A balanced truncation of a mixed-mu design.
+struct ReducedDesign {
+    std::string key;        // the controller it gives (a StudyController key)
+    std::string unitName;   // the controller's own FMU
+    std::string of;         // the key of the controller it truncates
+    std::string curveFile;  // the mu-vs-order curve in results/robust
+    AccelerationModel model = AccelerationModel::Study;
+    ReductionSweep sweep = ReductionSweep::EveryOrder;
+    ReductionCurve curve{};
+    int order = 0;
+    std::string choice{};  // why that order (mu < 1, or the fallback when no order reaches it)
+};
+
 struct RobustDesigns {
     robust_problem::HinfDesign hinf;
-    robust::DkResult dk;
-    double dkSeconds = 0.0;
-    // Why the complex DK iteration gave no controller (empty when it did): the study goes on
-    // without that design.
-    std::string dkFailure;
-    // DK weighted towards mixed mu (DkOptions::weightTowardsMixedMu): the mixed-mu design, which
-    // is reduced. Without it the H-infinity controller is reduced instead.
-    robust::DkResult dkMixed;
-    double dkMixedSeconds = 0.0;
-    std::string dkMixedFailure;
-    // DK on the plant with the accelerations as the plant unit measures them (the force on cart 3
-    // reaches am3), which Annex A's model leaves out.
-    robust::DkResult dkWithForceTerms;
-    double dkWithForceTermsSeconds = 0.0;
-    std::string dkWithForceTermsFailure;
-    ReductionCurve reduction;
-    // The order the reduced controller was taken at, and why (mu < 1, or the fallback when no
-    // order reaches it).
-    int reducedOrder = 0;
-    std::string reducedChoice;
-    // hinf, mu_complex, mu_mixed (when DK ran), reduced, mu_force_terms (when its DK ran)
+    std::vector<DkRun> dkRuns;             // mu_complex, mu_mixed, mu_force_terms, mu_mixed_force_terms
+    std::vector<ReducedDesign> reductions; // reduced (whole curve), reduced_force_terms
+    // hinf, then each design that was made, in the order above
     std::vector<StudyController> controllers;
+
+    const StudyController* find(const std::string& key) const;
 };
 
 // nominal: the 11-state generalized plant; uncertain: the same with k, b, deltaT and unc pulled

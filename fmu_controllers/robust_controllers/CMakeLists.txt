@@ -11,9 +11,9 @@ add_custom_command(OUTPUT ${design_dir}/hinf.json
   DEPENDS avcosim-robust-design ${structure}
   COMMENT "Designing the H-infinity controller of the robust study"
   VERBATIM)
-# One run gives the four mu designs (three DK iterations: complex and towards mixed mu on Annex A's
-# model, and complex on the accelerations with their force terms).
-set(mu_designs mu_complex mu_mixed reduced mu_force_terms)
+# One run gives the six mu designs: on Annex A's model and on the accelerations with their force
+# terms, a complex DK design, a DK design towards mixed mu, and a truncation of the latter.
+set(mu_designs mu_complex mu_mixed reduced mu_force_terms mu_mixed_force_terms reduced_force_terms)
 list(TRANSFORM mu_designs PREPEND ${design_dir}/)
 list(TRANSFORM mu_designs APPEND .json)
 add_custom_command(OUTPUT ${mu_designs}
@@ -52,4 +52,16 @@ add_lti_controller_fmu(MuForceTermsController
   DESCRIPTION "Complex mu controller of the robust study by DK iteration on accelerations with their force terms, as the plant unit measures them (am2, am3 -> u), exact over each communication step"
   CONTROLLER_FILE mu_force_terms.json
   RESOURCES ${design_dir}/mu_force_terms.json
+  RESOURCE_DEPENDS robust_mu_designs)
+add_lti_controller_fmu(MixedMuForceTermsController
+  GUID "{9c3e5a71-2d48-4b96-a0f3-7e1b6d8c2f54}"
+  DESCRIPTION "Mixed mu controller of the robust study by DK iteration weighted towards mixed mu, on accelerations with their force terms, as the plant unit measures them (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE mu_mixed_force_terms.json
+  RESOURCES ${design_dir}/mu_mixed_force_terms.json
+  RESOURCE_DEPENDS robust_mu_designs)
+add_lti_controller_fmu(MixedMuForceTermsReducedController
+  GUID "{e2a7c04b-6f19-4d3e-8b52-0c9d4f6a1e87}"
+  DESCRIPTION "Smallest balanced truncation of the force-terms mixed mu controller of the robust study that keeps robust performance (am2, am3 -> u), exact over each communication step"
+  CONTROLLER_FILE reduced_force_terms.json
+  RESOURCES ${design_dir}/reduced_force_terms.json
   RESOURCE_DEPENDS robust_mu_designs)

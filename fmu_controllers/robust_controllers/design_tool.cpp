@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Designs the controllers of the robust study and writes them as state-space JSON"};
     std::string structureFile, design = "hinf", outputDir;
     app.add_option("--structure", structureFile, "URDF structure of the plant (robust_study.urdf)")->required();
-    app.add_option("--design", design, "hinf, or mu (mu_complex, mu_mixed, reduced and mu_force_terms, by DK iteration)")
+    app.add_option("--design", design, "hinf, or mu (mu_complex, mu_mixed, reduced, mu_force_terms, mu_mixed_force_terms and reduced_force_terms, by DK iteration)")
         ->check(CLI::IsMember({"hinf", "mu"}));
     app.add_option("--output-dir", outputDir, "folder to write <design>.json into")->required();
     CLI11_PARSE(app, argc, argv);
@@ -52,16 +52,14 @@ int main(int argc, char** argv) {
                 AccelerationModel::WithForceTerms);
             const robust_problem::RobustDesigns designs =
                 robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, robust_problem::analysisGrid(P));
-            printDkLog(designs.dk);
-            if (!designs.dkFailure.empty()) throw std::runtime_error("DK iteration failed: " + designs.dkFailure);
-            std::printf("  weighted towards mixed mu:\n");
-            printDkLog(designs.dkMixed);
-            if (!designs.dkMixedFailure.empty())
-                throw std::runtime_error("DK iteration towards mixed mu failed: " + designs.dkMixedFailure);
-            std::printf("  with the force terms in the accelerations:\n");
-            printDkLog(designs.dkWithForceTerms);
-            if (!designs.dkWithForceTermsFailure.empty())
-                throw std::runtime_error("DK iteration with force terms failed: " + designs.dkWithForceTermsFailure);
+            for (const auto& run : designs.dkRuns) {
+                std::printf("  %s:\n", run.key.c_str());
+                printDkLog(run.result);
+                if (!run.failure.empty()) throw std::runtime_error("DK iteration of " + run.key + " failed: " + run.failure);
+            }
+            for (const auto& reduction : designs.reductions)
+                std::printf("  %s: order %d of %s (%s)\n", reduction.key.c_str(), reduction.order, reduction.of.c_str(),
+                            reduction.choice.c_str());
             for (const auto& c : designs.controllers)
                 if (c.key != "hinf") controllers.push_back(c);
         }

@@ -30,13 +30,14 @@ std::string quoted(const std::string& text) {
 
 std::optional<std::string> drawTimePlot(const TimePlot& plot) {
     std::ostringstream script;
-    script << "set terminal pngcairo size 1000,500 noenhanced\n"
+    // The key goes below the axes: beside them, long legends squeeze the plot to a sliver.
+    script << "set terminal pngcairo size 1000,560 noenhanced\n"
            << "set output " << quoted(plot.png.string()) << "\n"
            << "set datafile separator ','\n"
            << "set title " << quoted(plot.title) << "\n"
            << "set xlabel " << quoted(plot.xLabel) << "\nset ylabel " << quoted(plot.yLabel) << "\n"
            << (plot.logX ? "set logscale x\n" : "") << (plot.logY ? "set logscale y\n" : "")
-           << "set grid\nset key outside right\n";
+           << "set grid\nset key below\n";
     if (plot.from < plot.to) script << "set xrange [" << plot.from << ":" << plot.to << "]\n";
     script << "plot ";
     for (std::size_t i = 0; i < plot.series.size(); ++i) {

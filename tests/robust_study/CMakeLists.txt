@@ -22,6 +22,7 @@ if(TARGET avcosim_study_robust AND TARGET MixedMuReducedController_fmu)
     ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
     ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
   add_dependencies(robust_corners_test HinfController_fmu MuController_fmu MixedMuController_fmu
-                   MixedMuReducedController_fmu MuForceTermsController_fmu ThreeCartPlant_fmu DisturbanceSource_fmu)
+                   MixedMuReducedController_fmu MuForceTermsController_fmu MixedMuForceTermsController_fmu
+                   MixedMuForceTermsReducedController_fmu ThreeCartPlant_fmu DisturbanceSource_fmu)
   add_test(NAME robust_study.corners COMMAND robust_corners_test)
 endif()

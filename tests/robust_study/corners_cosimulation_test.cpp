@@ -1,7 +1,9 @@
 // The four corners of (k, b) co-simulated through the packed units (DisturbanceSource,
 // ThreeCartPlant and each packed controller of the study), 100 s at h = 0.01 s, against what the
 // linear loop of the plant unit's own model predicts: where that loop is stable, x2 stays bounded
-// and below the open loop's RMS; where it is unstable, the co-simulation diverges too.
+// and below the open loop's RMS; where it is unstable, the co-simulation diverges too. The designs
+// that are meant to run on the plant unit (H-infinity, whose am3 gain is small, and those designed
+// on the accelerations as the plant unit measures them) must be stable at every corner.
 #include "robust/stability.hpp"
 #include "lti/state_space_json.hpp"
 #include "recorder/csv_table.hpp"
@@ -29,6 +31,7 @@ struct Corner {
 struct PackedController {
     const char* unit;
     const char* design;  // its resource, as avcosim-robust-design wrote it
+    bool runsOnThePlantUnit;
 };
 
 // Largest real part of the poles of the linear loop: plant unit's model at (k, b) and the controller.
@@ -54,7 +57,9 @@ TEST_P(CornerCosimulation, AgreesWithTheLinearLoop) {
     writeRobustLoopSystem(run, dir / "loop.ssd");
     const RunRequest request{{std::nullopt, 100.0, 0.01}, Algorithm::Jacobi, {}, dir / "loop.csv"};
     const std::string where = std::string(controller.unit) + ": k = " + std::to_string(c.k) + ", b = " + std::to_string(c.b);
-    if (physicalLoopAbscissa(controller, c) > 0.0) {
+    const double abscissa = physicalLoopAbscissa(controller, c);
+    if (controller.runsOnThePlantUnit) EXPECT_LT(abscissa, 0.0) << where << ": the linear loop is unstable";
+    if (abscissa > 0.0) {
         EXPECT_THROW(runSystemFile(dir / "loop.ssd", request), std::runtime_error) << where << ": unstable loop ran to the end";
     } else {
         runSystemFile(dir / "loop.ssd", request);
@@ -72,10 +77,13 @@ TEST_P(CornerCosimulation, AgreesWithTheLinearLoop) {
 
 INSTANTIATE_TEST_SUITE_P(
     KAndBRange, CornerCosimulation,
-    ::testing::Combine(::testing::Values(PackedController{"HinfController", "hinf"}, PackedController{"MuController", "mu_complex"},
-                                         PackedController{"MixedMuController", "mu_mixed"},
-                                         PackedController{"MixedMuReducedController", "reduced"},
-                                         PackedController{"MuForceTermsController", "mu_force_terms"}),
+    ::testing::Combine(::testing::Values(PackedController{"HinfController", "hinf", true},
+                                         PackedController{"MuController", "mu_complex", false},
+                                         PackedController{"MixedMuController", "mu_mixed", false},
+                                         PackedController{"MixedMuReducedController", "reduced", false},
+                                         PackedController{"MuForceTermsController", "mu_force_terms", true},
+                                         PackedController{"MixedMuForceTermsController", "mu_mixed_force_terms", true},
+                                         PackedController{"MixedMuForceTermsReducedController", "reduced_force_terms", true}),
                        ::testing::Values(Corner{1.5, 0.008}, Corner{1.5, 0.012}, Corner{2.5, 0.008}, Corner{2.5, 0.012})));
 
 }  // namespace

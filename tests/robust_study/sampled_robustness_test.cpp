@@ -2,8 +2,8 @@
 // study ties them, every sample is stable, as the mu lower bound below 1 allows; with the four
 // springs and dampers independent the lower bound certifies a destabilising perturbation, and
 // samples find them. The packed mu designs (built by avcosim-robust-design): every tied sample
-// stable on the model each was designed on, and for those on Annex A's model the mixed
-// robust-stability mu upper bound below 1 on the grid, which guarantees it.
+// stable on the model each was designed on, and for all but the complex design with the force terms
+// the mixed robust-stability mu upper bound below 1 on the grid, which guarantees it.
 #include "lti/state_space_json.hpp"
 #include "robust/robust_margins.hpp"
 #include "robust_problem/analysis_grid.hpp"
@@ -54,8 +54,8 @@ struct PackedDesign {
     const char* name;
     AccelerationModel model;  // the one it was designed on
     // Whether its mixed mu of robust stability is below 1, which guarantees robust stability: the
-    // designs on Annex A's model reach it; the one with the force terms does not (about 1.09), and
-    // only the samples speak for it.
+    // complex design with the force terms does not reach it (about 1.09), and only the samples
+    // speak for it.
     bool muBelowOne;
 };
 
@@ -77,7 +77,9 @@ INSTANTIATE_TEST_SUITE_P(Designs, PackedMuDesign,
                          ::testing::Values(PackedDesign{"mu_complex", AccelerationModel::Study, true},
                                            PackedDesign{"mu_mixed", AccelerationModel::Study, true},
                                            PackedDesign{"reduced", AccelerationModel::Study, true},
-                                           PackedDesign{"mu_force_terms", AccelerationModel::WithForceTerms, false}));
+                                           PackedDesign{"mu_force_terms", AccelerationModel::WithForceTerms, false},
+                                           PackedDesign{"mu_mixed_force_terms", AccelerationModel::WithForceTerms, true},
+                                           PackedDesign{"reduced_force_terms", AccelerationModel::WithForceTerms, true}));
 
 }  // namespace
 }  // namespace avcosim::robust_problem

@@ -33,6 +33,9 @@ constexpr double kStopTime = 100.0;
 constexpr double kStep = 0.01;
 // RMS from 10 s on: the colouring filter (time constant 4 s) starts at rest.
 constexpr double kWindowStart = 10.0;
+// A run counts as diverged when x2's RMS over the second half of the window is this many times
+// that over the first half.
+constexpr double kGrowthFactor = 10.0;
 // The study's actuator 1/(s/50 + 1): where the loop the design model leaves out has most gain.
 constexpr double kActuatorCorner = 50.0;
 
@@ -44,8 +47,9 @@ std::string fixed(double v, const char* format = "%.4g") {
 
 struct RmsPair {
     double x2 = 0.0, fs = 0.0;
-    // Why the run stopped early (a unit's output overflowed: the loop is unstable), empty when it
-    // reached the stop time; the RMS figures are then NaN and the CSV holds the rows up to there.
+    // Why the run diverged, empty when it did not: it stopped early (a unit's output overflowed;
+    // the RMS figures are then NaN and the CSV holds the rows up to there), or x2 grows by
+    // kGrowthFactor within the window.
     std::string divergence;
 };
 
@@ -59,7 +63,15 @@ RmsPair cosimulate(const RobustLoopRun& run, const std::filesystem::path& folder
         return {nan, nan, e.what()};
     }
     const CsvTable table = CsvTable::read(folder / csv);
-    return {windowedRms(table, kRobustX2, kWindowStart, kStopTime), windowedRms(table, kRobustForce, kWindowStart, kStopTime)};
+    RmsPair rms{windowedRms(table, kRobustX2, kWindowStart, kStopTime), windowedRms(table, kRobustForce, kWindowStart, kStopTime), {}};
+    // A loop driven by stationary noise has about the same RMS in both halves of the window; an
+    // unstable one that has not overflowed yet grows by orders of magnitude.
+    const double middle = 0.5 * (kWindowStart + kStopTime);
+    const double early = windowedRms(table, kRobustX2, kWindowStart, middle), late = windowedRms(table, kRobustX2, middle, kStopTime);
+    if (!(late <= kGrowthFactor * early))
+        rms.divergence = "x2 grows: RMS " + fixed(late) + " m over [" + fixed(middle) + ", " + fixed(kStopTime) +
+                         "] s against " + fixed(early) + " m over [" + fixed(kWindowStart) + ", " + fixed(middle) + "] s";
+    return rms;
 }
 
 std::string rmsText(double rms, const RmsPair& run) { return run.divergence.empty() ? fixed(rms) : "diverged"; }
@@ -109,10 +121,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
     const std::vector<double> grid = robust_problem::analysisGrid(P);
 
     const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, grid);
-    writeDkLog(designs.dk, folder / "dk_log.csv");
-    writeDkLog(designs.dkMixed, folder / "dk_log_mixed.csv");
-    writeDkLog(designs.dkWithForceTerms, folder / "dk_log_force_terms.csv");
-    writeReductionCurve(designs.reduction, folder / "reduction_curve.csv");
+    for (const auto& run : designs.dkRuns) writeDkLog(run.result, folder / run.logFile);
+    for (const auto& reduction : designs.reductions) writeReductionCurve(reduction.curve, folder / reduction.curveFile);
 
     nlohmann::ordered_json metrics;
     const auto& h = designs.hinf.synthesis;
@@ -131,25 +141,24 @@ void runRobustStudy(const std::filesystem::path& folder) {
                                         {"regularization", shared.synthesis.regularization},
                                         {"order", shared.controller.states()}};
     }
-    if (!designs.dkFailure.empty()) metrics["mu_complex"]["dk_failure"] = designs.dkFailure;
-    metrics["mu_complex"]["dk_seconds"] = designs.dkSeconds;
-    metrics["mu_complex"]["dk_iterations"] = designs.dk.log.size();
-    metrics["mu_complex"]["dk_stop_reason"] = designs.dk.stopReason;
-    metrics["mu_complex"]["dk_log"] = "dk_log.csv";
-    if (!designs.dkMixedFailure.empty()) metrics["mu_mixed"]["dk_failure"] = designs.dkMixedFailure;
-    metrics["mu_mixed"]["dk_seconds"] = designs.dkMixedSeconds;
-    metrics["mu_mixed"]["dk_iterations"] = designs.dkMixed.log.size();
-    metrics["mu_mixed"]["dk_stop_reason"] = designs.dkMixed.stopReason;
-    metrics["mu_mixed"]["dk_log"] = "dk_log_mixed.csv";
-    if (!designs.dkWithForceTermsFailure.empty())
-        metrics["mu_force_terms"]["dk_failure"] = designs.dkWithForceTermsFailure;
-    metrics["mu_force_terms"]["dk_seconds"] = designs.dkWithForceTermsSeconds;
-    metrics["mu_force_terms"]["dk_iterations"] = designs.dkWithForceTerms.log.size();
-    metrics["mu_force_terms"]["dk_stop_reason"] = designs.dkWithForceTerms.stopReason;
-    metrics["mu_force_terms"]["dk_log"] = "dk_log_force_terms.csv";
-    metrics["reduced"]["choice"] = designs.reducedChoice;
-    metrics["reduced"]["curve"] = "reduction_curve.csv";
-    if (designs.reduction.smallestRobustOrder) metrics["reduced"]["smallest_order_mu_below_1"] = *designs.reduction.smallestRobustOrder;
+    for (const auto& run : designs.dkRuns) {
+        auto& m = metrics[run.key];
+        if (!run.failure.empty()) m["dk_failure"] = run.failure;
+        m["dk_seconds"] = run.seconds;
+        m["dk_iterations"] = run.result.log.size();
+        m["dk_stop_reason"] = run.result.stopReason;
+        m["dk_log"] = run.logFile;
+    }
+    for (const auto& reduction : designs.reductions) {
+        auto& m = metrics[reduction.key];
+        m["of"] = reduction.of;
+        m["choice"] = reduction.choice;
+        m["curve"] = reduction.curveFile;
+        m["curve_orders"] = reduction.sweep == robust_problem::ReductionSweep::EveryOrder
+                                ? "every order"
+                                : "from the lowest order up to the first with mu < 1";
+        if (reduction.curve.smallestRobustOrder) m["smallest_order_mu_below_1"] = *reduction.curve.smallestRobustOrder;
+    }
     metrics["frequency_grid"] = {{"points", grid.size()}, {"from", grid.front()}, {"to", grid.back()}};
 
     const std::size_t springs = structure.springs.size();
@@ -225,13 +234,16 @@ void runRobustStudy(const std::filesystem::path& folder) {
         }
         if (!nominal.divergence.empty())
             divergenceNotes.push_back(
-                "- " + c.title + ": the nominal run stopped: " + nominal.divergence +
+                "- " + c.title + ", nominal plant: " + nominal.divergence +
                 ". The linear loop of this controller and the plant unit's model has a pole at real part " +
                 fixed(physicalAbscissa) + " 1/s (with the design model it is stable): the controller's gain from am3 "
                 "to u is " + fixed(std::abs(robust::FrequencyResponse(c.controller).at(kActuatorCorner)(0, 1))) +
                 " at the actuator's corner (" + fixed(kActuatorCorner) + " rad/s), and the plant unit's am3 carries "
                 "the actuator force, which the design model leaves out, so u -> fs -> am3 -> u closes a loop of that "
                 "gain through the actuator lag.");
+        if (!worstRms.divergence.empty())
+            divergenceNotes.push_back("- " + c.title + ", worst-case plant: " + worstRms.divergence +
+                                      (nominal.divergence.empty() ? "." : "; the nominal loop is already unstable."));
         for (const auto& [what, value, csv, run] : {std::tuple{"x2_nominal", nominal.x2, c.key + "_nominal.csv", &nominal},
                                                     std::tuple{"fs_nominal", nominal.fs, c.key + "_nominal.csv", &nominal},
                                                     std::tuple{"x2_worst", worstRms.x2, c.key + "_worst.csv", &worstRms},
@@ -254,7 +266,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
     const RmsPair open = cosimulate({"LtiController", folder / "hinf.json", false, {}, kStopTime}, folder, "open_loop.csv");
     metrics["open_loop"] = {{"x2", open.x2}, {"fs", open.fs}, {"csv", "open_loop.csv"}, {"window", {kWindowStart, kStopTime}}};
     report.addFigure({"rms_x2_open", open.x2, "m", "RMS of x2, open loop, nominal plant", {"open_loop.csv"}, kWindowStart, kStopTime});
-    metrics["reduced"]["mu_upper"] = metrics["reduced"]["robust_performance_mixed"]["upper"];
+    for (const auto& reduction : designs.reductions)
+        metrics[reduction.key]["mu_upper"] = metrics[reduction.key]["robust_performance_mixed"]["upper"];
 
     report.addParagraph(
         "Design problem (core/robust_problem, Annex A): carts m = 1, k = 2 in [1.5, 2.5], b = 0.01 in [0.008, 0.012] "
@@ -272,6 +285,9 @@ void runRobustStudy(const std::filesystem::path& folder) {
         const auto& v = sub ? metrics[key][field][sub] : metrics[key][field];
         return fixed(v.get<double>());
     };
+    const auto text = [&](const char* key, const char* field) -> std::string {
+        return metrics.contains(key) && metrics[key].contains(field) ? metrics[key][field].get<std::string>() : "not designed";
+    };
     report.addParagraph(
         "Side by side with the study (ch. 4): H-infinity closed-loop peak 0.3461 (here gamma " + fixed(h.gamma) +
         ", AB13DD " + fixed(h.closedLoopNormAb13dd) + " at " + fixed(h.peakFrequency) + " rad/s), 13 states (here " +
@@ -285,16 +301,22 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "a fit of mixed mu / complex mu over frequency (dk_log_mixed.csv): a mu-K weighting, not a D-G-K synthesis, "
         "and MATLAB's dksyn uses other grids and fits); reduced order 8 "
         "with 0.9796 (here order " + figure("reduced", "order") + " with " + figure("reduced", "mu_upper") + "; " +
-        designs.reducedChoice + ")." + (designs.dkMixedFailure.empty() ? "" : " DK iteration towards mixed mu failed: " +
-        designs.dkMixedFailure + "; the study reduced the H-infinity controller instead.") + " The study fed both noise weights "
+        text("reduced", "choice") + ")." + (designs.find("mu_mixed") ? "" : " DK iteration towards mixed mu failed: " +
+        text("mu_mixed", "dk_failure") + "; the study reduced the H-infinity controller instead.") + " The study fed both noise weights "
         "from one input; that plant has a rank-1 D21 and needs regularisation (1e-3): gamma " +
         fixed(metrics["hinf_shared_noise"]["gamma"]) + ".");
     report.addParagraph(
-        "Beyond the study: complex mu (DK) on the same problem with the accelerations as the plant unit measures "
-        "them (the actuator force on cart 3 reaches am3), analysed on that model: robust performance mu complex " +
-        figure("mu_force_terms", "robust_performance_complex", "upper") + ", mixed " +
+        "Beyond the study: the same problem with the accelerations as the plant unit measures them (the actuator "
+        "force on cart 3 reaches am3), each design analysed on that model. Complex mu (DK, dk_log_force_terms.csv): "
+        "robust performance mu complex " + figure("mu_force_terms", "robust_performance_complex", "upper") + ", mixed " +
         figure("mu_force_terms", "robust_performance_mixed", "upper") + ", " + figure("mu_force_terms", "order") +
-        " states (dk_log_force_terms.csv). It is the DK design that runs on the plant unit.");
+        " states. Mixed mu (DK weighted towards mixed mu, dk_log_mixed_force_terms.csv): mixed " +
+        figure("mu_mixed_force_terms", "mu_upper") + " / " + figure("mu_mixed_force_terms", "mu_lower") + ", " +
+        figure("mu_mixed_force_terms", "order") + " states, robust stability mixed " +
+        figure("mu_mixed_force_terms", "robust_stability_mixed", "upper") + "; its truncation to order " +
+        figure("reduced_force_terms", "order") + " keeps mixed mu " + figure("reduced_force_terms", "mu_upper") + " (" +
+        text("reduced_force_terms", "choice") + "; reduction_curve_force_terms.csv holds the orders up to it). "
+        "These are the designs that run on the plant unit.");
     report.addParagraph(
         "Co-simulation: DisturbanceSource (unit white noise per step through Wdist = 0.25/(s+0.25), seed 1), "
         "ThreeCartPlant (structure robust_study, exact ZOH map, no sensor noise, as the study's lsim), the controller "
@@ -308,18 +330,19 @@ void runRobustStudy(const std::filesystem::path& folder) {
         }());
     report.addParagraph(table);
     if (!divergenceNotes.empty()) {
-        std::string notes = "Runs that diverged (their CSV holds the rows up to the overflow; the time plots leave them out):\n";
+        std::string notes = "Runs that diverged (a run that overflowed stopped there, and its CSV holds the rows up to that step; the time plots leave every diverged run out):\n";
         for (const auto& n : divergenceNotes) notes += n + "\n";
         report.addParagraph(notes);
     }
     for (const auto& plot : writeBodeComparison(structure, designs.controllers, folder))
         report.addParagraph(plot.find("not drawn") == std::string::npos ? "![" + plot + "](" + plot + ")" : "Plot " + plot);
-    const auto curveFailure = drawTimePlot(
-        {.png = folder / "reduction_curve.png",
-         .title = "robust performance (mixed mu upper bound) vs order of the reduced mixed-mu controller",
-         .yLabel = "mu",
-         .series = {{folder / "reduction_curve.csv", "mu_mixed_upper", "mixed mu"}},
-         .xLabel = "controller order"});
+    TimePlot curvePlot{.png = folder / "reduction_curve.png",
+                       .title = "mixed mu (robust performance) vs order of the truncation",
+                       .yLabel = "mu",
+                       .xLabel = "controller order"};
+    for (const auto& reduction : designs.reductions)
+        curvePlot.series.push_back({folder / reduction.curveFile, "mu_mixed_upper", reduction.of});
+    const auto curveFailure = drawTimePlot(curvePlot);
     report.addParagraph(curveFailure ? "Plot reduction_curve.png: not drawn: " + *curveFailure : "![reduction_curve.png](reduction_curve.png)");
     for (const auto& c : designs.controllers) {
         const auto png = "mu_" + c.key + ".png";
