@@ -8,6 +8,20 @@ macro(avcosim_require found what package)
   endif()
 endmacro()
 
+# A C library found by its header and library file, as the interface target `target`.
+function(avcosim_find_header_library target what header library package)
+  find_path(${target}_INCLUDE_DIR ${header})
+  find_library(${target}_LIB ${library})
+  set(_found FALSE)
+  if(${target}_INCLUDE_DIR AND ${target}_LIB)
+    set(_found TRUE)
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${${target}_INCLUDE_DIR})
+    target_link_libraries(${target} INTERFACE ${${target}_LIB} ${ARGN})
+  endif()
+  avcosim_require(_found "${what}" ${package})
+endfunction()
+
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 avcosim_require(Eigen3_FOUND "Eigen 3.4" libeigen3-dev)
 
@@ -57,16 +71,7 @@ if(NOT TARGET tinyxml2::tinyxml2)
   avcosim_require(_tx_found "tinyxml2" libtinyxml2-dev)
 endif()
 
-find_path(LIBZIP_INCLUDE_DIR zip.h)
-find_library(LIBZIP_LIB zip)
-set(_zip_found FALSE)
-if(LIBZIP_INCLUDE_DIR AND LIBZIP_LIB)
-  set(_zip_found TRUE)
-  add_library(avcosim_libzip INTERFACE)
-  target_include_directories(avcosim_libzip INTERFACE ${LIBZIP_INCLUDE_DIR})
-  target_link_libraries(avcosim_libzip INTERFACE ${LIBZIP_LIB})
-endif()
-avcosim_require(_zip_found "libzip" libzip-dev)
+avcosim_find_header_library(avcosim_libzip "libzip" zip.h zip libzip-dev)
 
 find_package(LAPACK QUIET)
 avcosim_require(LAPACK_FOUND "LAPACK" liblapack-dev)
@@ -78,6 +83,9 @@ if(SLICOT_LIB)
   target_link_libraries(avcosim_slicot INTERFACE ${SLICOT_LIB} ${LAPACK_LIBRARIES} gfortran)
 endif()
 avcosim_require(_slicot_found "SLICOT" libslicot-dev)
+
+# DSDP: the semidefinite programs of the mu bound with full scalings on repeated real blocks.
+avcosim_find_header_library(avcosim_dsdp "DSDP" dsdp/dsdp5.h dsdp libdsdp-dev ${LAPACK_LIBRARIES})
 
 find_package(nlohmann_json 3 QUIET)
 avcosim_require(nlohmann_json_FOUND "nlohmann-json" nlohmann-json3-dev)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config gfortran
   libeigen3-dev libsundials-dev liburdfdom-dev libtinyxml2-dev libzip-dev
-  libslicot-dev liblapack-dev libblas-dev
+  libslicot-dev libdsdp-dev liblapack-dev libblas-dev
   nlohmann-json3-dev libcli11-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox libxml2-utils zip unzip

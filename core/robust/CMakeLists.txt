@@ -1,4 +1,4 @@
-# Robust-control numerics on top of SLICOT and LAPACK (SLICOT is called from here only).
+# Robust-control numerics on top of SLICOT, DSDP and LAPACK (SLICOT and DSDP are called from here only).
 add_library(avcosim_robust STATIC
   slicot.cpp
   stability.cpp
@@ -9,6 +9,7 @@ add_library(avcosim_robust STATIC
   hinf_synthesis.cpp
   block_structure.cpp
   mu_upper_bound.cpp
+  full_scaling_bound.cpp
   mu_lower_bound.cpp
   parallel_for.cpp
   mu_analysis.cpp
@@ -21,4 +22,4 @@ add_library(avcosim_robust STATIC
   model_reduction.cpp
 )
 target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot Threads::Threads)
+target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot avcosim_dsdp Threads::Threads)

@@ -1,6 +1,10 @@
 #include "robust_margins.hpp"
 
+#include "frequency_response.hpp"
+#include "full_scaling_bound.hpp"
+
 #include <algorithm>
+#include <numeric>
 
 namespace avcosim::robust {
 
@@ -41,6 +45,41 @@ MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vecto
                              RealParameters reals, bool withLowerBound) {
     return muAnalysis(squaredForPerformance(closedLoop), chosen(closedLoop.blockStructure(true), reals), frequencies,
                       withLowerBound);
+}
+
+namespace {
+
+FullScalingPeak fullScalingPeak(const lti::StateSpace& M, const BlockStructure& blocks, const MuAnalysis& diagonal,
+                                RealParameters reals) {
+    const FrequencyResponse response(M);
+    const auto& points = diagonal.points;
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a].upper > points[b].upper; });
+    FullScalingPeak peak;
+    for (const std::size_t i : order) {
+        const MuAtFrequency& p = points[i];
+        if (p.upper <= peak.upper) break;
+        // The lower bound is one of the repeated structure only when the reals stay real.
+        const double floor = reals == RealParameters::AsReal ? std::min(p.lower, p.upper) : 0.0;
+        const double bound = fullScalingBound(response.at(p.frequency), blocks, p.upper, floor,
+                                              reals == RealParameters::AsComplex).bound;
+        ++peak.frequenciesRefined;
+        if (bound > peak.upper) peak = {bound, p.frequency, peak.frequenciesRefined};
+    }
+    return peak;
+}
+
+}  // namespace
+
+FullScalingPeak robustStabilityFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
+                                            RealParameters reals) {
+    return fullScalingPeak(closedLoop.seenByUncertainty(), closedLoop.blockStructure(), diagonal, reals);
+}
+
+FullScalingPeak robustPerformanceFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
+                                              RealParameters reals) {
+    return fullScalingPeak(squaredForPerformance(closedLoop), closedLoop.blockStructure(true), diagonal, reals);
 }
 
 }  // namespace avcosim::robust

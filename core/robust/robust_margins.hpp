@@ -31,4 +31,18 @@ lti::StateSpace squaredForPerformance(const UncertainSystem& closedLoop);
 MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vector<double>& frequencies,
                              RealParameters reals = RealParameters::AsReal, bool withLowerBound = true);
 
+// The peak over the grid of mu with full scalings on the repeated real blocks (fullScalingBound)
+// of a loop, refined from an AB13MD analysis `diagonal` of the same loop and reals: frequencies
+// are taken highest AB13MD bound first, until the next bound is below the refined peak (no
+// refined value there can exceed it). With RealParameters::AsComplex the repeated reals count
+// as repeated complex scalars with full D, where `diagonal` took independent ones.
+struct FullScalingPeak {
+    double upper = 0.0, frequency = 0.0;
+    int frequenciesRefined = 0;
+};
+FullScalingPeak robustStabilityFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
+                                            RealParameters reals = RealParameters::AsReal);
+FullScalingPeak robustPerformanceFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
+                                              RealParameters reals = RealParameters::AsReal);
+
 }  // namespace avcosim::robust

@@ -102,8 +102,10 @@ TEST(DkIteration, WeightedTowardsMixedMuNeverWorseInMixedMu) {
     ASSERT_TRUE(lti::isStable(closed.lft()));
     const MuAnalysis mixed = robustPerformance(closed, options.frequencies, RealParameters::AsReal, false);
     EXPECT_NEAR(mixed.peakUpper, dk.bestMixedMu, 1e-9 * dk.bestMixedMu);
-    for (const auto& entry : dk.log)
-        if (entry.iteration > 0) EXPECT_EQ(entry.scalingOrders.size(), 3u) << "two D fits and the mixed-mu weight";
+    for (const auto& entry : dk.log) {
+        if (entry.iteration == 0) continue;
+        EXPECT_EQ(entry.scalingOrders.size(), 3u) << "two D fits and the mixed-mu weight";
+    }
 }
 
 TEST(DkIteration, InconsistentOptionsAreRefused) {

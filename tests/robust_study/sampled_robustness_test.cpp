@@ -2,8 +2,8 @@
 // study ties them, every sample is stable, as the mu lower bound below 1 allows; with the four
 // springs and dampers independent the lower bound certifies a destabilising perturbation, and
 // samples find them. The packed mu designs (built by avcosim-robust-design): every tied sample
-// stable on the model each was designed on, and for all but the complex design with the force terms
-// the mixed robust-stability mu upper bound below 1 on the grid, which guarantees it.
+// stable on the model each was designed on, and the mixed robust-stability mu upper bound with
+// full scalings below 1 on the grid, which guarantees it.
 #include "lti/state_space_json.hpp"
 #include "robust/robust_margins.hpp"
 #include "robust_problem/analysis_grid.hpp"
@@ -53,10 +53,10 @@ TEST(SampledRobustness, IndependentSpringsAreNotRobustlyStableAndSamplesShowIt) 
 struct PackedDesign {
     const char* name;
     AccelerationModel model;  // the one it was designed on
-    // Whether its mixed mu of robust stability is below 1, which guarantees robust stability: the
-    // complex design with the force terms does not reach it (about 1.09), and only the samples
-    // speak for it.
-    bool muBelowOne;
+    // Whether AB13MD's bound of robust stability (diagonal scalings) is below 1: the complex
+    // design with the force terms does not reach it (about 1.09); the bound with full scalings
+    // on the repeated k and b must be below 1 for every design.
+    bool diagonalBoundBelowOne;
 };
 
 class PackedMuDesign : public ::testing::TestWithParam<PackedDesign> {};
@@ -70,7 +70,11 @@ TEST_P(PackedMuDesign, IsRobustlyStableForTiedParameters) {
     EXPECT_EQ(s.stable, 1000) << design.name;
     const robust::MuAnalysis mu = robust::robustStability(loop, analysisGrid(loop.nominal(), 60));
     EXPECT_LE(mu.peakLower, mu.peakUpper * (1 + 1e-9));
-    if (design.muBelowOne) EXPECT_LT(mu.peakUpper, 1.0) << design.name << ": mixed mu of robust stability";
+    if (design.diagonalBoundBelowOne) EXPECT_LT(mu.peakUpper, 1.0) << design.name << ": mixed mu of robust stability";
+    const robust::FullScalingPeak full = robust::robustStabilityFullScalings(loop, mu);
+    EXPECT_LE(full.upper, mu.peakUpper);
+    EXPECT_GE(full.upper, mu.peakLower * (1 - 1e-9));
+    EXPECT_LT(full.upper, 1.0) << design.name << ": mixed mu of robust stability with full scalings";
 }
 
 INSTANTIATE_TEST_SUITE_P(Designs, PackedMuDesign,

@@ -29,6 +29,9 @@ ControllerRobustness analyseController(const robust::UncertainSystem& tied, cons
     r.performanceMixed = robust::robustPerformance(loop, frequencies, RealParameters::AsReal);
     r.performanceComplex = robust::robustPerformance(loop, frequencies, RealParameters::AsComplex);
     r.stabilityIndependentSprings = robust::robustStability(loop8, frequencies, RealParameters::AsReal);
+    r.stabilityMixedFull = robust::robustStabilityFullScalings(loop, r.stabilityMixed);
+    r.performanceMixedFull = robust::robustPerformanceFullScalings(loop, r.performanceMixed);
+    r.performanceComplexFull = robust::robustPerformanceFullScalings(loop, r.performanceComplex, RealParameters::AsComplex);
     r.sampledTied = robust_problem::sampledStability(loop, kSamplingSeed, kSampledPlants);
     r.sampledIndependent = robust_problem::sampledStability(loop8, kSamplingSeed, kSampledPlants);
     r.worstCase = robust::worstCaseGain(loop, frequencies);

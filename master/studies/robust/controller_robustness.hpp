@@ -4,6 +4,7 @@
 #pragma once
 
 #include "robust/mu_analysis.hpp"
+#include "robust/robust_margins.hpp"
 #include "robust/uncertain_system.hpp"
 #include "robust/worst_case.hpp"
 #include "robust_problem/sampled_stability.hpp"
@@ -16,6 +17,9 @@ namespace avcosim::master {
 struct ControllerRobustness {
     robust::MuAnalysis stabilityMixed, stabilityComplex, performanceMixed, performanceComplex;
     robust::MuAnalysis stabilityIndependentSprings;  // 8 real parameters + deltaT, unc
+    // Peaks with full scalings on the repeated k and b (AB13MD's are diagonal); complex: k and b
+    // as repeated complex scalars.
+    robust::FullScalingPeak stabilityMixedFull, performanceMixedFull, performanceComplexFull;
     robust_problem::SampledStability sampledTied, sampledIndependent;
     robust::WorstCase worstCase;  // of the tied (k, b) loop
     double nominalPeak = 0.0;     // H-infinity norm of the nominal closed loop (dist, noise -> e)

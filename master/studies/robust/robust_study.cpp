@@ -165,7 +165,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
     std::vector<std::string> realisationNotes, divergenceNotes;
     std::set<std::string> divergedRuns;  // CSV files of runs that overflowed: left out of the time plots
     std::string table =
-        "| design | gamma | order | mu RP mixed (upper / lower) | mu RP complex (upper) | RS mixed | RS 8 springs | "
+        "| design | gamma | order | mu RP mixed (upper / full-D-G upper / lower) | mu RP complex (upper / full-D upper) | "
+        "RS mixed (upper / full-D-G upper) | RS 8 springs | "
         "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / worst [N] | design time [s] |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& c : designs.controllers) {
@@ -204,6 +205,12 @@ void runRobustStudy(const std::filesystem::path& folder) {
         m["robust_stability_mixed"] = muFigures(r.stabilityMixed);
         m["robust_stability_complex"] = muFigures(r.stabilityComplex);
         m["robust_stability_independent_springs"] = muFigures(r.stabilityIndependentSprings);
+        m["robust_performance_mixed"]["full_scaling_upper"] = r.performanceMixedFull.upper;
+        m["robust_performance_mixed"]["full_scaling_upper_frequency"] = r.performanceMixedFull.frequency;
+        m["robust_performance_complex"]["full_scaling_upper"] = r.performanceComplexFull.upper;
+        m["robust_performance_complex"]["full_scaling_upper_frequency"] = r.performanceComplexFull.frequency;
+        m["robust_stability_mixed"]["full_scaling_upper"] = r.stabilityMixedFull.upper;
+        m["robust_stability_mixed"]["full_scaling_upper_frequency"] = r.stabilityMixedFull.frequency;
         m["mu_csv"] = "mu_" + c.key + ".csv";
         m["sampled_stable"] = {{"tied_k_b", r.sampledTied.stable}, {"independent_springs", r.sampledIndependent.stable},
                                {"samples", kSampledPlants},
@@ -254,8 +261,10 @@ void runRobustStudy(const std::filesystem::path& folder) {
                               {csv}, kWindowStart, kStopTime});
         table += "| " + c.title + " | " + (c.key == "hinf" ? fixed(h.gamma) : "–") + " | " +
                  std::to_string(c.controller.states()) + " | " + fixed(r.performanceMixed.peakUpper) + " / " +
-                 fixed(r.performanceMixed.peakLower) + " | " + fixed(r.performanceComplex.peakUpper) + " | " +
-                 fixed(r.stabilityMixed.peakUpper) + " | " + fixed(r.stabilityIndependentSprings.peakUpper) + " | " +
+                 fixed(r.performanceMixedFull.upper) + " / " + fixed(r.performanceMixed.peakLower) + " | " +
+                 fixed(r.performanceComplex.peakUpper) + " / " + fixed(r.performanceComplexFull.upper) + " | " +
+                 fixed(r.stabilityMixed.peakUpper) + " / " + fixed(r.stabilityMixedFull.upper) + " | " +
+                 fixed(r.stabilityIndependentSprings.peakUpper) + " | " +
                  std::to_string(r.sampledTied.stable) + " / " + std::to_string(r.sampledIndependent.stable) + " of " +
                  std::to_string(kSampledPlants) + " | " +
                  (r.worstCase.destabilizing ? std::string("unbounded") : fixed(r.worstCase.predictedGain)) + " | " +
@@ -295,16 +304,26 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "which the nominal plant does not reach); the study's H-infinity 'controller gain of 6.23 at 1.95 rad/s' comes "
         "from its robust performance report (here mu RP mixed " + figure("hinf", "robust_performance_mixed", "upper") + " at " +
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
-        "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + " with " +
-        figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
-        " with " + figure("mu_mixed", "order") + "; a DK iteration on complex D scales whose K-steps are also weighted by "
+        "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + ", " +
+        figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with full D on the repeated k and b, "
+        "with " + figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
+        ", " + figure("mu_mixed", "robust_performance_mixed", "full_scaling_upper") + " with full D and G on the repeated k "
+        "and b, with " + figure("mu_mixed", "order") + "; a DK iteration on complex D scales whose K-steps are also weighted by "
         "a fit of mixed mu / complex mu over frequency (dk_log_mixed.csv): a mu-K weighting, not a D-G-K synthesis, "
         "and MATLAB's dksyn uses other grids and fits); reduced order 8 "
-        "with 0.9796 (here order " + figure("reduced", "order") + " with " + figure("reduced", "mu_upper") + "; " +
+        "with 0.9796 (here order " + figure("reduced", "order") + " with " + figure("reduced", "mu_upper") + ", full D-G " +
+        figure("reduced", "robust_performance_mixed", "full_scaling_upper") + "; " +
         text("reduced", "choice") + ")." + (designs.find("mu_mixed") ? "" : " DK iteration towards mixed mu failed: " +
         text("mu_mixed", "dk_failure") + "; the study reduced the H-infinity controller instead.") + " The study fed both noise weights "
         "from one input; that plant has a rank-1 D21 and needs regularisation (1e-3): gamma " +
         fixed(metrics["hinf_shared_noise"]["gamma"]) + ".");
+    report.addParagraph(
+        "Two upper bounds of mu: AB13MD takes real blocks of size 1 only, so each of k and b, which enter three times, "
+        "is bounded as three independent scalars with diagonal D and G scalings; 'full-D-G' is the bound with a full "
+        "Hermitian 3x3 D and G on each (core/robust/full_scaling_bound: bisection on the level, one DSDP semidefinite "
+        "program per level, each accepted level rechecked by an eigenvalue decomposition of the LMI), taken where the "
+        "AB13MD bound could hold the peak. For the complex problem the same with G = 0: k and b as repeated complex "
+        "scalars. The DK iterations, the order sweep and the table's 'upper' columns use AB13MD's bound.");
     report.addParagraph(
         "Beyond the study: the same problem with the accelerations as the plant unit measures them (the actuator "
         "force on cart 3 reaches am3), each design analysed on that model. Complex mu (DK, dk_log_force_terms.csv): "
