@@ -24,6 +24,28 @@ ReducedOrderPoint evaluateOrder(const robust::UncertainSystem& plant, const lti:
 
 bool robust(const ReducedOrderPoint& p) { return p.stable && p.muUpper < 1.0; }
 
+// Robust performance with full scalings, refined only until it reaches 1.
+double fullScalingMu(const robust::UncertainSystem& plant, const lti::StateSpace& controller, int order,
+                     const std::vector<double>& frequencies) {
+    const robust::UncertainSystem loop = plant.closeLoop(robust::reduceOrder(controller, order), kMeasurements, kControls);
+    const robust::MuAnalysis diagonal = robust::robustPerformance(loop, frequencies, robust::RealParameters::AsReal);
+    return robust::robustPerformanceFullScalings(loop, diagonal, robust::RealParameters::AsReal, 1.0).upper;
+}
+
+// From the lowest stable order up to the first whose full-scaling bound is below 1 (at the latest
+// the first with AB13MD's below 1, since the full-scaling bound never exceeds it).
+void findSmallestWithFullScalings(ReductionCurve& curve, const robust::UncertainSystem& plant,
+                                  const lti::StateSpace& controller, const std::vector<double>& frequencies) {
+    for (auto p = curve.points.rbegin(); p != curve.points.rend(); ++p) {
+        if (!p->stable) continue;
+        p->muUpperFullScalings = fullScalingMu(plant, controller, p->order, frequencies);
+        if (p->muUpperFullScalings < 1.0) {
+            curve.smallestRobustOrderFullScalings = p->order;
+            return;
+        }
+    }
+}
+
 }  // namespace
 
 ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::StateSpace& controller,
@@ -37,6 +59,7 @@ ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::S
             curve.points.push_back(evaluateOrder(plant, controller, order, frequencies));
             if (robust(curve.points.back())) curve.smallestRobustOrder = order;
         }
+        findSmallestWithFullScalings(curve, plant, controller, frequencies);
         return curve;
     }
     for (int order = lowest; order <= full; ++order) {
@@ -46,6 +69,7 @@ ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::S
             break;
         }
     }
+    findSmallestWithFullScalings(curve, plant, controller, frequencies);
     return curve;
 }
 

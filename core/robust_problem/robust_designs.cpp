@@ -43,9 +43,9 @@ std::string describe(const DkRun& run) {
 lti::StateSpace reduce(ReducedDesign& reduction, const robust::UncertainSystem& plant, const lti::StateSpace& full,
                        const std::vector<double>& frequencies) {
     reduction.curve = reductionCurve(plant, full, frequencies, reduction.sweep);
-    if (reduction.curve.smallestRobustOrder) {
-        reduction.order = *reduction.curve.smallestRobustOrder;
-        reduction.choice = "smallest order with mixed mu < 1";
+    if (reduction.curve.smallestRobustOrderFullScalings) {
+        reduction.order = *reduction.curve.smallestRobustOrderFullScalings;
+        reduction.choice = "smallest order with mixed mu < 1 by the bound with full scalings on k and b";
     } else {
         const double fullMu = reduction.curve.points.front().muUpper;
         reduction.order = reduction.curve.points.front().order;

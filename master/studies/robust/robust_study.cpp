@@ -94,8 +94,9 @@ void writeDkLog(const robust::DkResult& dk, const std::filesystem::path& csv) {
 void writeReductionCurve(const robust_problem::ReductionCurve& curve, const std::filesystem::path& csv) {
     std::ofstream out(csv);
     out.precision(8);
-    out << "order,mu_mixed_upper,stable\n";
-    for (const auto& p : curve.points) out << p.order << ',' << p.muUpper << ',' << p.stable << '\n';
+    out << "order,mu_mixed_upper,stable,mu_mixed_full_scalings\n";
+    for (const auto& p : curve.points)
+        out << p.order << ',' << p.muUpper << ',' << p.stable << ',' << p.muUpperFullScalings << '\n';
 }
 
 }  // namespace
@@ -158,6 +159,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
                                 ? "every order"
                                 : "from the lowest order up to the first with mu < 1";
         if (reduction.curve.smallestRobustOrder) m["smallest_order_mu_below_1"] = *reduction.curve.smallestRobustOrder;
+        if (reduction.curve.smallestRobustOrderFullScalings)
+            m["smallest_order_mu_below_1_full_scalings"] = *reduction.curve.smallestRobustOrderFullScalings;
     }
     metrics["frequency_grid"] = {{"points", grid.size()}, {"from", grid.front()}, {"to", grid.back()}};
 
@@ -360,7 +363,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
                        .yLabel = "mu",
                        .xLabel = "controller order"};
     for (const auto& reduction : designs.reductions)
-        curvePlot.series.push_back({folder / reduction.curveFile, "mu_mixed_upper", reduction.of});
+        for (const auto& [column, bound] : {std::pair{"mu_mixed_upper", "AB13MD"}, {"mu_mixed_full_scalings", "full D-G"}})
+            curvePlot.series.push_back({folder / reduction.curveFile, column, reduction.of + ", " + bound});
     const auto curveFailure = drawTimePlot(curvePlot);
     report.addParagraph(curveFailure ? "Plot reduction_curve.png: not drawn: " + *curveFailure : "![reduction_curve.png](reduction_curve.png)");
     for (const auto& c : designs.controllers) {
