@@ -133,6 +133,22 @@ void MuUpperBoundSweep100(benchmark::State& state) {
 }
 BENCHMARK(MuUpperBoundSweep100)->Arg(0)->Arg(1)->ArgNames({"with_lower"})->Unit(benchmark::kMillisecond);
 
+// Robust performance of the uncertain plant's H-infinity loop (k and b repeated three times):
+// the peak with full D-G scalings on the repeated reals, refined from an AB13MD sweep of 100
+// frequencies (the sweep not timed).
+void FullScalingPeak(benchmark::State& state) {
+    const robust::UncertainSystem P = uncertainGeneralizedPlant();
+    const robust::UncertainSystem loop = P.closeLoop(robust::hinfSynthesis(P.lft(), 2, 1).controller, 2, 1);
+    const robust::MuAnalysis diagonal = robust::robustPerformance(loop, grid100());
+    robust::FullScalingPeak peak;
+    for (auto _ : state) peak = robust::robustPerformanceFullScalings(loop, diagonal);
+    state.counters["ab13md_peak"] = diagonal.peakUpper;
+    state.counters["full_scaling_peak"] = peak.upper;
+    state.counters["lower_peak"] = diagonal.peakLower;
+    state.counters["frequencies_refined"] = peak.frequenciesRefined;
+}
+BENCHMARK(FullScalingPeak)->Unit(benchmark::kMillisecond);
+
 // The whole DK iteration on the uncertain plant (60 frequencies, D-scales up to order 2), then the
 // balanced-truncation curve of the best mixed-mu controller. Each run prints its log.
 void DkIterationOnTheUncertainPlant(benchmark::State& state) {
