@@ -326,7 +326,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "Hermitian 3x3 D and G on each (core/robust/full_scaling_bound: bisection on the level, one DSDP semidefinite "
         "program per level, each accepted level rechecked by an eigenvalue decomposition of the LMI), taken where the "
         "AB13MD bound could hold the peak. For the complex problem the same with G = 0: k and b as repeated complex "
-        "scalars. The DK iterations, the order sweep and the table's 'upper' columns use AB13MD's bound.");
+        "scalars. The DK iterations and the table's 'upper' columns use AB13MD's bound; the reduced orders are chosen by the full-scaling one.");
     report.addParagraph(
         "Beyond the study: the same problem with the accelerations as the plant unit measures them (the actuator "
         "force on cart 3 reaches am3), each design analysed on that model. Complex mu (DK, dk_log_force_terms.csv): "
