@@ -5,7 +5,10 @@ extern "C" {
 }
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -75,27 +78,38 @@ struct Certificate {
     MatrixXcd d, g;
 };
 
-// Whether D and G prove M^H D M + j (G M - M^H G) - level D < 0 with D > 0.
+// Whether D and G prove M^H D M + j (G M - M^H G) - level D < 0 with D > 0, with a margin above
+// the rounding error of forming and decomposing these matrices.
 bool certifies(const MatrixXcd& M, const MatrixXcd& D, const MatrixXcd& G, double level) {
+    const double eps = std::numeric_limits<double>::epsilon() * 1e3 * static_cast<double>(M.rows());
+    const double normM = M.norm(), normD = D.norm(), normG = G.norm();
     const Eigen::SelfAdjointEigenSolver<MatrixXcd> dEig(0.5 * (D + D.adjoint()), Eigen::EigenvaluesOnly);
-    if (dEig.info() != Eigen::Success || !(dEig.eigenvalues().minCoeff() > 0.0)) return false;
+    if (dEig.info() != Eigen::Success || !(dEig.eigenvalues().minCoeff() > eps * normD)) return false;
     const MatrixXcd F = M.adjoint() * D * M + cd(0.0, 1.0) * (G * M - M.adjoint() * G) - level * D;
     const Eigen::SelfAdjointEigenSolver<MatrixXcd> fEig(0.5 * (F + F.adjoint()), Eigen::EigenvaluesOnly);
-    return fEig.info() == Eigen::Success && fEig.eigenvalues().maxCoeff() < 0.0;
+    const double rounding = eps * (normM * normM * normD + 2.0 * normG * normM + level * normD);
+    return fEig.info() == Eigen::Success && fEig.eigenvalues().maxCoeff() < -rounding;
 }
+
+struct SolverDeleter {
+    void operator()(DSDP solver) const { DSDPDestroy(solver); }
+};
+using Solver = std::unique_ptr<std::remove_pointer_t<DSDP>, SolverDeleter>;
 
 // Solves: maximise s subject to -(M^H D M + j(GM - M^H G) - level D) - s I >= 0, D - I >= 0, the
 // variables boxed; returns the scalings when they certify the level.
 bool tryLevel(const MatrixXcd& M, const std::vector<Scaling>& basis, double level, Certificate& out) {
     const Index n = M.rows();
     const int vars = static_cast<int>(basis.size()) + 1, size = static_cast<int>(2 * n);
-    // DSDP keeps pointers to the data until it is destroyed.
+    // DSDP keeps pointers to the data until it is destroyed: declared before the solver.
     std::vector<std::vector<double>> data;
-    data.reserve(2 * basis.size() + 3);
-    DSDP solver = nullptr;
+    DSDP raw = nullptr;
+    if (DSDPCreate(vars, &raw) != 0) return false;
+    const Solver owner(raw);
+    DSDP solver = owner.get();
     SDPCone cone = nullptr;
-    bool ok = DSDPCreate(vars, &solver) == 0 && DSDPCreateSDPCone(solver, 2, &cone) == 0 &&
-              SDPConeSetBlockSize(cone, 0, size) == 0 && SDPConeSetBlockSize(cone, 1, size) == 0;
+    bool ok = DSDPCreateSDPCone(solver, 2, &cone) == 0 && SDPConeSetBlockSize(cone, 0, size) == 0 &&
+              SDPConeSetBlockSize(cone, 1, size) == 0;
     for (int p = 0; ok && p + 1 < vars; ++p) {
         const Scaling& s = basis[static_cast<std::size_t>(p)];
         data.push_back(packedEmbedding(lmiTerm(s, M, level), 1.0));
@@ -110,9 +124,7 @@ bool tryLevel(const MatrixXcd& M, const std::vector<Scaling>& basis, double leve
          DSDPSetDualObjective(solver, vars, 1.0) == 0 && DSDPSetYBounds(solver, -1e6, 1e6) == 0 &&
          DSDPSetGapTolerance(solver, 1e-7) == 0 && DSDPSetup(solver) == 0 && DSDPSolve(solver) == 0;
     std::vector<double> y(static_cast<std::size_t>(vars), 0.0);
-    ok = ok && DSDPGetY(solver, y.data(), vars) == 0;
-    if (solver) DSDPDestroy(solver);
-    if (!ok) return false;
+    if (!ok || DSDPGetY(solver, y.data(), vars) != 0) return false;
     MatrixXcd D = MatrixXcd::Zero(n, n), G = MatrixXcd::Zero(n, n);
     for (std::size_t p = 0; p < basis.size(); ++p) (basis[p].isG ? G : D) += y[p] * basis[p].basis;
     if (!certifies(M, D, G, level)) return false;

@@ -50,7 +50,7 @@ MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vecto
 namespace {
 
 FullScalingPeak fullScalingPeak(const lti::StateSpace& M, const BlockStructure& blocks, const MuAnalysis& diagonal,
-                                RealParameters reals, double stopAt) {
+                                RealParameters reals) {
     const FrequencyResponse response(M);
     const auto& points = diagonal.points;
     std::vector<std::size_t> order(points.size());
@@ -59,7 +59,7 @@ FullScalingPeak fullScalingPeak(const lti::StateSpace& M, const BlockStructure& 
     FullScalingPeak peak;
     for (const std::size_t i : order) {
         const MuAtFrequency& p = points[i];
-        if (p.upper <= peak.upper || peak.upper >= stopAt) break;
+        if (p.upper <= peak.upper) break;
         // The lower bound is one of the repeated structure only when the reals stay real.
         const double floor = reals == RealParameters::AsReal ? std::min(p.lower, p.upper) : 0.0;
         const double bound = fullScalingBound(response.at(p.frequency), blocks, p.upper, floor,
@@ -73,13 +73,13 @@ FullScalingPeak fullScalingPeak(const lti::StateSpace& M, const BlockStructure& 
 }  // namespace
 
 FullScalingPeak robustStabilityFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
-                                            RealParameters reals, double stopAt) {
-    return fullScalingPeak(closedLoop.seenByUncertainty(), closedLoop.blockStructure(), diagonal, reals, stopAt);
+                                            RealParameters reals) {
+    return fullScalingPeak(closedLoop.seenByUncertainty(), closedLoop.blockStructure(), diagonal, reals);
 }
 
 FullScalingPeak robustPerformanceFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
-                                              RealParameters reals, double stopAt) {
-    return fullScalingPeak(squaredForPerformance(closedLoop), closedLoop.blockStructure(true), diagonal, reals, stopAt);
+                                              RealParameters reals) {
+    return fullScalingPeak(squaredForPerformance(closedLoop), closedLoop.blockStructure(true), diagonal, reals);
 }
 
 }  // namespace avcosim::robust

@@ -5,7 +5,6 @@
 #include "mu_analysis.hpp"
 #include "uncertain_system.hpp"
 
-#include <limits>
 #include <vector>
 
 namespace avcosim::robust {
@@ -36,17 +35,15 @@ MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vecto
 // of a loop, refined from an AB13MD analysis `diagonal` of the same loop and reals: frequencies
 // are taken highest AB13MD bound first, until the next bound is below the refined peak (no
 // refined value there can exceed it). With RealParameters::AsComplex the repeated reals count
-// as repeated complex scalars with full D, where `diagonal` took independent ones. Refining stops
-// early once the peak reaches stopAt: the peak is then at least that.
+// as repeated complex scalars with full D, where `diagonal` took independent ones: a bound for
+// that smaller set, not a tighter bound of the same one.
 struct FullScalingPeak {
     double upper = 0.0, frequency = 0.0;
     int frequenciesRefined = 0;
 };
 FullScalingPeak robustStabilityFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
-                                            RealParameters reals = RealParameters::AsReal,
-                                            double stopAt = std::numeric_limits<double>::infinity());
+                                            RealParameters reals = RealParameters::AsReal);
 FullScalingPeak robustPerformanceFullScalings(const UncertainSystem& closedLoop, const MuAnalysis& diagonal,
-                                              RealParameters reals = RealParameters::AsReal,
-                                              double stopAt = std::numeric_limits<double>::infinity());
+                                              RealParameters reals = RealParameters::AsReal);
 
 }  // namespace avcosim::robust

@@ -22,14 +22,14 @@ ReducedOrderPoint evaluateOrder(const robust::UncertainSystem& plant, const lti:
     return point;
 }
 
-bool robust(const ReducedOrderPoint& p) { return p.stable && p.muUpper < 1.0; }
+bool keepsRobustPerformance(const ReducedOrderPoint& p) { return p.stable && p.muUpper < 1.0; }
 
-// Robust performance with full scalings, refined only until it reaches 1.
+// Robust performance with full scalings.
 double fullScalingMu(const robust::UncertainSystem& plant, const lti::StateSpace& controller, int order,
                      const std::vector<double>& frequencies) {
     const robust::UncertainSystem loop = plant.closeLoop(robust::reduceOrder(controller, order), kMeasurements, kControls);
     const robust::MuAnalysis diagonal = robust::robustPerformance(loop, frequencies, robust::RealParameters::AsReal);
-    return robust::robustPerformanceFullScalings(loop, diagonal, robust::RealParameters::AsReal, 1.0).upper;
+    return robust::robustPerformanceFullScalings(loop, diagonal).upper;
 }
 
 // From the lowest stable order up to the first whose full-scaling bound is below 1 (at the latest
@@ -57,14 +57,14 @@ ReductionCurve reductionCurve(const robust::UncertainSystem& plant, const lti::S
     if (sweep == ReductionSweep::EveryOrder) {
         for (int order = full; order >= lowest; --order) {
             curve.points.push_back(evaluateOrder(plant, controller, order, frequencies));
-            if (robust(curve.points.back())) curve.smallestRobustOrder = order;
+            if (keepsRobustPerformance(curve.points.back())) curve.smallestRobustOrder = order;
         }
         findSmallestWithFullScalings(curve, plant, controller, frequencies);
         return curve;
     }
     for (int order = lowest; order <= full; ++order) {
         curve.points.insert(curve.points.begin(), evaluateOrder(plant, controller, order, frequencies));
-        if (robust(curve.points.front())) {
+        if (keepsRobustPerformance(curve.points.front())) {
             curve.smallestRobustOrder = order;
             break;
         }

@@ -16,7 +16,7 @@ struct ReducedOrderPoint {
     double muUpper = 0.0;   // mixed mu upper bound of robust performance (infinite: unstable loop)
     bool stable = false;    // nominal closed loop
     // The same with full scalings (robustPerformanceFullScalings), NaN where not computed: only
-    // from the lowest stable order up to the first below 1, refined only until it reaches 1.
+    // from the lowest stable order up to the first below 1.
     double muUpperFullScalings = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 namespace avcosim::robust_problem {
 
@@ -43,6 +44,7 @@ std::string describe(const DkRun& run) {
 lti::StateSpace reduce(ReducedDesign& reduction, const robust::UncertainSystem& plant, const lti::StateSpace& full,
                        const std::vector<double>& frequencies) {
     reduction.curve = reductionCurve(plant, full, frequencies, reduction.sweep);
+    if (reduction.curve.points.empty()) throw std::invalid_argument("reduce: the controller has no states to truncate");
     if (reduction.curve.smallestRobustOrderFullScalings) {
         reduction.order = *reduction.curve.smallestRobustOrderFullScalings;
         reduction.choice = "smallest order with mixed mu < 1 by the bound with full scalings on k and b";

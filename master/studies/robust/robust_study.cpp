@@ -168,7 +168,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
     std::vector<std::string> realisationNotes, divergenceNotes;
     std::set<std::string> divergedRuns;  // CSV files of runs that overflowed: left out of the time plots
     std::string table =
-        "| design | gamma | order | mu RP mixed (upper / full-D-G upper / lower) | mu RP complex (upper / full-D upper) | "
+        "| design | gamma | order | mu RP mixed (upper / full-D-G upper / lower) | mu RP complex (independent / repeated scalars, full D) | "
         "RS mixed (upper / full-D-G upper) | RS 8 springs | "
         "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / worst [N] | design time [s] |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -308,7 +308,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "from its robust performance report (here mu RP mixed " + figure("hinf", "robust_performance_mixed", "upper") + " at " +
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
         "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + ", " +
-        figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with full D on the repeated k and b, "
+        figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with k and b as repeated complex scalars, "
         "with " + figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
         ", " + figure("mu_mixed", "robust_performance_mixed", "full_scaling_upper") + " with full D and G on the repeated k "
         "and b, with " + figure("mu_mixed", "order") + "; a DK iteration on complex D scales whose K-steps are also weighted by "
@@ -325,8 +325,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "is bounded as three independent scalars with diagonal D and G scalings; 'full-D-G' is the bound with a full "
         "Hermitian 3x3 D and G on each (core/robust/full_scaling_bound: bisection on the level, one DSDP semidefinite "
         "program per level, each accepted level rechecked by an eigenvalue decomposition of the LMI), taken where the "
-        "AB13MD bound could hold the peak. For the complex problem the same with G = 0: k and b as repeated complex "
-        "scalars. The DK iterations and the table's 'upper' columns use AB13MD's bound; the reduced orders are chosen by the full-scaling one.");
+        "AB13MD bound could hold the peak. For the complex problem the same with G = 0 bounds k and b as repeated complex "
+        "scalars, a smaller set than the independent complex scalars of AB13MD's complex column. The DK iterations and the table's 'upper' columns use AB13MD's bound; the reduced orders are chosen by the full-scaling one.");
     report.addParagraph(
         "Beyond the study: the same problem with the accelerations as the plant unit measures them (the actuator "
         "force on cart 3 reaches am3), each design analysed on that model. Complex mu (DK, dk_log_force_terms.csv): "
