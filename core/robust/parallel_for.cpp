@@ -11,11 +11,11 @@ namespace avcosim::robust {
 
 void parallelFor(std::size_t count, const std::function<void(std::size_t)>& work) {
     const std::size_t threads = std::min<std::size_t>(count, std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::exception_ptr> failures(count);
     if (threads <= 1) {
         for (std::size_t i = 0; i < count; ++i) work(i);
         return;
     }
+    std::vector<std::exception_ptr> failures(count);
     // Indices are handed out one at a time: the cost per frequency varies several-fold.
     std::atomic<std::size_t> next{0};
     auto worker = [&] {

@@ -9,7 +9,8 @@ namespace avcosim::robust {
 
 // Calls work(i) once for each i in [0, count), on up to std::thread::hardware_concurrency()
 // threads; work must only touch what belongs to its own index. Rethrows the exception of the
-// lowest index that threw, after every thread has finished.
+// lowest index that threw, after every thread has finished (on one thread the first failure
+// ends the loop).
 void parallelFor(std::size_t count, const std::function<void(std::size_t)>& work);
 
 }  // namespace avcosim::robust

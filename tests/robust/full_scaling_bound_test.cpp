@@ -2,6 +2,8 @@
 #include "robust/mu_lower_bound.hpp"
 #include "robust/mu_upper_bound.hpp"
 
+#include "test_systems.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -14,13 +16,7 @@ using Eigen::MatrixXcd;
 constexpr auto Complex = BlockKind::ComplexFull;
 constexpr auto Real = BlockKind::RepeatedReal;
 
-MatrixXcd randomComplex(int n, std::mt19937& rng) {
-    std::normal_distribution<double> normal;
-    MatrixXcd m(n, n);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) m(i, j) = cd(normal(rng), normal(rng));
-    return m;
-}
+using testing::randomComplex;
 
 // Rechecks the returned scalings: D > 0, Hermitian, block-diagonal, and the LMI at the bound.
 void expectCertificate(const MatrixXcd& M, const FullScalingBound& b) {

@@ -2,6 +2,8 @@
 #include "robust/mu_lower_bound.hpp"
 #include "robust/mu_upper_bound.hpp"
 
+#include "test_systems.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -13,13 +15,7 @@ using cd = std::complex<double>;
 constexpr auto Complex = BlockKind::ComplexFull;
 constexpr auto Real = BlockKind::RepeatedReal;
 
-Eigen::MatrixXcd randomComplex(int n, std::mt19937& rng) {
-    std::normal_distribution<double> normal;
-    Eigen::MatrixXcd m(n, n);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) m(i, j) = cd(normal(rng), normal(rng));
-    return m;
-}
+using testing::randomComplex;
 
 // The lower bound's perturbation must be structured, of size 1/bound, and make I - M Delta singular.
 void expectCertificate(const Eigen::MatrixXcd& M, const BlockStructure& blocks, const MuLowerBound& lower) {

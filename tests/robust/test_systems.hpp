@@ -9,6 +9,15 @@
 
 namespace avcosim::robust::testing {
 
+// A matrix of independent standard normal real and imaginary parts.
+inline Eigen::MatrixXcd randomComplex(int n, std::mt19937& rng) {
+    std::normal_distribution<double> normal;
+    Eigen::MatrixXcd m(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) m(i, j) = std::complex<double>(normal(rng), normal(rng));
+    return m;
+}
+
 inline lti::StateSpace makeSystem(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, Eigen::MatrixXd D) {
     lti::StateSpace sys;
     sys.A = std::move(A);

@@ -166,7 +166,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
 
     const std::size_t springs = structure.springs.size();
     std::vector<std::string> realisationNotes, divergenceNotes;
-    std::set<std::string> divergedRuns;  // CSV files of runs that overflowed: left out of the time plots
+    std::set<std::string> divergedRuns;  // CSV files of runs that diverged: left out of the time plots
     std::string table =
         "| design | gamma | order | mu RP mixed (upper / full-D-G upper / lower) | mu RP complex (independent / repeated scalars, full D) | "
         "RS mixed (upper / full-D-G upper) | RS 8 springs | "
