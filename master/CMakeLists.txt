@@ -16,7 +16,7 @@ target_include_directories(avcosim_master_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(avcosim_master_base PUBLIC tinyxml2::tinyxml2)
 
 # Study support without FMU calls: the closed-loop design and its monolithic solution, reports,
-# plots, where the packed units are.
+# plots, where the packed units and the robust designs are.
 add_library(avcosim_study_support STATIC
   studies/fmu_locator.cpp
   studies/gnuplot_plot.cpp
@@ -26,7 +26,8 @@ add_library(avcosim_study_support STATIC
   studies/closed_loop_comparison.cpp)
 target_link_libraries(avcosim_study_support PUBLIC avcosim_master_base avcosim_lti avcosim_plant_model
                       avcosim_signal nlohmann_json::nlohmann_json)
-target_compile_definitions(avcosim_study_support PRIVATE AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}")
+target_compile_definitions(avcosim_study_support PRIVATE AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}"
+  AVCOSIM_BUILD_ROBUST_DESIGN_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
 
 # Systems of loaded FMUs and their step loop.
 add_library(avcosim_master STATIC

@@ -1,5 +1,6 @@
 # The robust study's design problem (thesis ch. 4, Annex A) as code: weights, the design model of
-# the carts, the generalized plant, its uncertain LFT, the H-infinity design and mu analyses.
+# the carts, the generalized plant, its uncertain LFT, the H-infinity design and mu analyses, the
+# study's designs and their record on file.
 add_library(avcosim_robust_problem STATIC
   first_order_weight.cpp
   study_weights.cpp
@@ -12,6 +13,7 @@ add_library(avcosim_robust_problem STATIC
   disturbance_loop.cpp
   sampled_stability.cpp
   order_reduction.cpp
-  robust_designs.cpp)
+  robust_designs.cpp
+  design_record.cpp)
 target_include_directories(avcosim_robust_problem PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust_problem PUBLIC avcosim_lti avcosim_robust avcosim_plant_model)

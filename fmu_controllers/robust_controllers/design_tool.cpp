@@ -1,9 +1,10 @@
 // avcosim-robust-design: designs the robust study's controllers on the structure given and writes
-// each in the LtiController format (inputs am2, am3; output u) as <key>.json in the output folder.
-// Run at build time to give each controller unit its default resource; FMI-free.
-#include "lti/state_space_json.hpp"
+// each in the LtiController format (inputs am2, am3; output u) as <key>.json in the output folder,
+// with designs.json, the record the robust study reads (design_record.hpp). Run at build time to
+// give each controller unit its default resource; FMI-free.
 #include "model/structure_loader.hpp"
 #include "robust_problem/analysis_grid.hpp"
+#include "robust_problem/design_record.hpp"
 #include "robust_problem/generalized_plant.hpp"
 #include "robust_problem/robust_designs.hpp"
 #include "robust_problem/uncertain_plant.hpp"
@@ -29,47 +30,39 @@ void printDkLog(const robust::DkResult& dk) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Designs the controllers of the robust study and writes them as state-space JSON"};
-    std::string structureFile, design = "hinf", outputDir;
+    CLI::App app{"Designs the controllers of the robust study and writes them as state-space JSON, with the record "
+                 "of how they were made (designs.json)"};
+    std::string structureFile, outputDir;
     app.add_option("--structure", structureFile, "URDF structure of the plant (robust_study.urdf)")->required();
-    app.add_option("--design", design, "hinf, or mu (mu_complex, mu_mixed, reduced, mu_force_terms, mu_mixed_force_terms and reduced_force_terms, by DK iteration)")
-        ->check(CLI::IsMember({"hinf", "mu"}));
-    app.add_option("--output-dir", outputDir, "folder to write <design>.json into")->required();
+    app.add_option("--output-dir", outputDir,
+                   "folder to write designs.json and <key>.json into (hinf, mu_complex, mu_mixed, reduced, "
+                   "mu_force_terms, mu_mixed_force_terms, reduced_force_terms)")
+        ->required();
     CLI11_PARSE(app, argc, argv);
     try {
+        using robust_problem::AccelerationModel;
         const plant::Structure structure = plant::loadStructure(structureFile);
         const lti::StateSpace P = robust_problem::generalizedPlant(structure);
-        std::vector<robust_problem::StudyController> controllers;
-        if (design == "hinf") {
-            const robust_problem::HinfDesign hinf = robust_problem::designHinf(P);
-            controllers.push_back({"hinf", "H-infinity", "HinfController", hinf.controller, hinf.seconds});
-        } else {
-            using robust_problem::AccelerationModel;
-            const robust::UncertainSystem tied =
-                robust_problem::uncertainGeneralizedPlant(structure, robust_problem::studyParameters());
-            const robust::UncertainSystem tiedWithForceTerms = robust_problem::uncertainGeneralizedPlant(
-                structure, robust_problem::studyParameters(), robust_problem::SensorNoise::Independent,
-                AccelerationModel::WithForceTerms);
-            const robust_problem::RobustDesigns designs =
-                robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, robust_problem::analysisGrid(P));
-            for (const auto& run : designs.dkRuns) {
-                std::printf("  %s:\n", run.key.c_str());
-                printDkLog(run.result);
-                if (!run.failure.empty()) throw std::runtime_error("DK iteration of " + run.key + " failed: " + run.failure);
-            }
-            for (const auto& reduction : designs.reductions)
-                std::printf("  %s: order %d of %s (%s)\n", reduction.key.c_str(), reduction.order, reduction.of.c_str(),
-                            reduction.choice.c_str());
-            for (const auto& c : designs.controllers)
-                if (c.key != "hinf") controllers.push_back(c);
+        const robust::UncertainSystem tied =
+            robust_problem::uncertainGeneralizedPlant(structure, robust_problem::studyParameters());
+        const robust::UncertainSystem tiedWithForceTerms = robust_problem::uncertainGeneralizedPlant(
+            structure, robust_problem::studyParameters(), robust_problem::SensorNoise::Independent,
+            AccelerationModel::WithForceTerms);
+        const robust_problem::RobustDesigns designs =
+            robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, robust_problem::analysisGrid(P));
+        for (const auto& run : designs.dkRuns) {
+            std::printf("  %s:\n", run.key.c_str());
+            printDkLog(run.result);
+            if (!run.failure.empty()) throw std::runtime_error("DK iteration of " + run.key + " failed: " + run.failure);
         }
-        std::filesystem::create_directories(outputDir);
-        for (const auto& c : controllers) {
-            const std::filesystem::path file = std::filesystem::path(outputDir) / (c.key + ".json");
-            lti::writeStateSpaceJson(c.controller, file);
+        for (const auto& reduction : designs.reductions)
+            std::printf("  %s: order %d of %s (%s)\n", reduction.key.c_str(), reduction.order, reduction.of.c_str(),
+                        reduction.choice.c_str());
+        robust_problem::writeDesignRecord(designs, outputDir);
+        for (const auto& c : designs.controllers)
             std::printf("%s: %s, %ld states, %.3f s -> %s\n", c.key.c_str(), c.title.c_str(),
-                        static_cast<long>(c.controller.states()), c.seconds, file.c_str());
-        }
+                        static_cast<long>(c.controller.states()), c.seconds,
+                        (std::filesystem::path(outputDir) / (c.key + ".json")).c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "avcosim-robust-design: %s\n", e.what());
         return 1;

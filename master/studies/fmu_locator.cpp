@@ -5,10 +5,16 @@
 
 namespace avcosim::master {
 
-std::filesystem::path fmuDirectory() {
-    if (const char* overridden = std::getenv("AVCOSIM_FMU_DIR"); overridden && *overridden) return overridden;
-    return AVCOSIM_BUILD_FMU_DIR;
+namespace {
+
+std::filesystem::path overridable(const char* variable, const char* built) {
+    if (const char* overridden = std::getenv(variable); overridden && *overridden) return overridden;
+    return built;
 }
+
+}  // namespace
+
+std::filesystem::path fmuDirectory() { return overridable("AVCOSIM_FMU_DIR", AVCOSIM_BUILD_FMU_DIR); }
 
 std::filesystem::path packedFmu(const std::string& modelIdentifier) {
     const auto file = fmuDirectory() / (modelIdentifier + ".fmu");
@@ -16,6 +22,15 @@ std::filesystem::path packedFmu(const std::string& modelIdentifier) {
         throw std::runtime_error("FMU not found: " + file.string() +
                                  " (build the 'fmus' target, or set AVCOSIM_FMU_DIR to the folder holding it)");
     return file;
+}
+
+std::filesystem::path robustDesignDirectory() {
+    const auto folder = overridable("AVCOSIM_ROBUST_DESIGN_DIR", AVCOSIM_BUILD_ROBUST_DESIGN_DIR);
+    if (!std::filesystem::exists(folder / "designs.json"))
+        throw std::runtime_error("robust designs not found: " + (folder / "designs.json").string() +
+                                 " (build the 'robust_designs' target, or set AVCOSIM_ROBUST_DESIGN_DIR to the "
+                                 "folder avcosim-robust-design wrote)");
+    return folder;
 }
 
 }  // namespace avcosim::master

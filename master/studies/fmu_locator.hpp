@@ -1,5 +1,6 @@
-// Where studies and tests find the packed units: the environment variable AVCOSIM_FMU_DIR
-// when set, else the build tree's FMU folder fixed at build time.
+// Where studies and tests find what the build made: the packed units (the environment variable
+// AVCOSIM_FMU_DIR when set, else the build tree's FMU folder fixed at build time) and the robust
+// study's designs (AVCOSIM_ROBUST_DESIGN_DIR, else the build tree's design folder).
 #pragma once
 
 #include <filesystem>
@@ -12,5 +13,9 @@ std::filesystem::path fmuDirectory();
 // fmuDirectory()/<modelIdentifier>.fmu; throws std::runtime_error saying how to build or
 // point to it when the file is missing.
 std::filesystem::path packedFmu(const std::string& modelIdentifier);
+
+// The folder of the robust designs' record (robust_problem/design_record.hpp); throws
+// std::runtime_error saying how to build or point to it when it holds no record.
+std::filesystem::path robustDesignDirectory();
 
 }  // namespace avcosim::master

@@ -1,5 +1,5 @@
 # The robust study's design problem, designs and their units.
-add_executable(robust_problem_test generalized_plant_test.cpp hinf_design_test.cpp)
+add_executable(robust_problem_test generalized_plant_test.cpp hinf_design_test.cpp design_record_test.cpp)
 target_link_libraries(robust_problem_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_problem_test PRIVATE
   ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf")
@@ -11,7 +11,7 @@ target_link_libraries(robust_sampling_test PRIVATE avcosim_robust_problem GTest:
 target_compile_definitions(robust_sampling_test PRIVATE
   ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
   ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
-add_dependencies(robust_sampling_test robust_mu_designs)
+add_dependencies(robust_sampling_test robust_designs)
 add_test(NAME robust_study.sampling COMMAND robust_sampling_test)
 
 # The designed controller unit against the plant unit, through the master.

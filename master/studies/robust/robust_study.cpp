@@ -2,7 +2,7 @@
 
 #include "bode_comparison.hpp"
 #include "controller_robustness.hpp"
-#include "robust_problem/robust_designs.hpp"
+#include "robust_problem/design_record.hpp"
 #include "robust_loop_system.hpp"
 
 #include "robust/frequency_response.hpp"
@@ -16,6 +16,7 @@
 #include "robust_problem/uncertain_plant.hpp"
 #include "stepping/run_requests.hpp"
 #include "studies/closed_loop_comparison.hpp"
+#include "studies/fmu_locator.hpp"
 #include "studies/study_report.hpp"
 
 #include <nlohmann/json.hpp>
@@ -121,7 +122,11 @@ void runRobustStudy(const std::filesystem::path& folder) {
     lti::writeStateSpaceJson(tied.lft(), folder / "uncertain_generalized_plant.json");
     const std::vector<double> grid = robust_problem::analysisGrid(P);
 
-    const robust_problem::RobustDesigns designs = robust_problem::designRobustControllers(P, tied, tiedWithForceTerms, grid);
+    // The designs the build made (and the units pack), with the record of how: designing them
+    // again here would take minutes and could only repeat them.
+    const std::filesystem::path designFolder = robustDesignDirectory();
+    const robust_problem::RobustDesigns designs = robust_problem::readDesignRecord(designFolder);
+    std::filesystem::copy_file(designFolder / "designs.json", folder / "designs.json");
     for (const auto& run : designs.dkRuns) writeDkLog(run.result, folder / run.logFile);
     for (const auto& reduction : designs.reductions) writeReductionCurve(reduction.curve, folder / reduction.curveFile);
 
@@ -291,6 +296,11 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "channels " + std::to_string(tied.lft().states()) + " states (uncertain_generalized_plant.json), k and b each "
         "pulled out with multiplicity 3. Frequency grid: " + std::to_string(grid.size()) + " points, 0.01-1000 rad/s "
         "plus the carts' resonances.");
+    report.addParagraph(
+        "The designs are the build's (avcosim-robust-design, run once to give each controller unit its resource): "
+        "this study reads them and the record of how they were made (designs.json, copied here from " +
+        designFolder.string() + "), so that it analyses and runs exactly the controllers the units pack. Design "
+        "times are those of the build's run, which shared the machine with the rest of the build.");
     // A figure of a design that may be missing (no DK controller), as text.
     const auto figure = [&](const char* key, const char* field, const char* sub = nullptr) -> std::string {
         if (!metrics.contains(key) || !metrics[key].contains(field)) return "not designed";
