@@ -1,15 +1,21 @@
 // The packed DK design of the study improves on the unscaled design it starts from: the
 // H-infinity controller of the uncertain plant with unit uncertainty channels (DK's step 0).
 // A DK iteration that stops at its first D-K step packs that step-0 controller and fails here.
+// The record the study reads (designs.json) describes the packed controllers: the mu its DK logs
+// give for the chosen step is the mu recomputed here for the packed controller, and each
+// truncation has the order the record gives.
 #include "robust/hinf_synthesis.hpp"
 #include "robust/robust_margins.hpp"
 #include "lti/state_space_json.hpp"
 #include "robust_problem/analysis_grid.hpp"
+#include "robust_problem/design_record.hpp"
 #include "robust_problem/generalized_plant.hpp"
 #include "robust_problem/uncertain_plant.hpp"
 #include "study_structure.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace avcosim::robust_problem {
 namespace {
@@ -29,6 +35,44 @@ TEST(PackedDkDesign, HasLowerComplexMuThanItsUnscaledStart) {
     const double startMu = mu(start), packedMu = mu(packed);
     EXPECT_LT(packedMu, 0.9 * startMu) << "unscaled start " << startMu << ", packed DK design " << packedMu;
     EXPECT_GT(packed.states(), start.states()) << "a D-K step adds the fitted scales' states";
+}
+
+TEST(PackedDesignRecord, DescribesThePackedControllers) {
+    const RobustDesigns record = readDesignRecord(ROBUST_DESIGNS_DIR);
+    const robust::UncertainSystem plant = uncertainGeneralizedPlant(robustStudyStructure(), studyParameters());
+    const auto grid = analysisGrid(generalizedPlant(robustStudyStructure()));
+    const auto packed = [](const std::string& key) {
+        return lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + key + ".json");
+    };
+    for (const DkRun& run : record.dkRuns) {
+        if (run.model != AccelerationModel::Study) continue;  // the force-terms designs: another plant
+        SCOPED_TRACE(run.key);
+        ASSERT_TRUE(run.failure.empty()) << run.failure;
+        const bool mixed = run.method != robust::DkMethod::ComplexMu;
+        const auto chosen = std::min_element(run.result.log.begin(), run.result.log.end(), [&](const auto& a, const auto& b) {
+            return mixed ? a.mixedMuPeak < b.mixedMuPeak : a.muPeak < b.muPeak;
+        });
+        ASSERT_NE(chosen, run.result.log.end());
+        const lti::StateSpace K = packed(run.key);
+        EXPECT_EQ(K.states(), chosen->controllerOrder);
+        const double mu = robust::robustPerformance(plant.closeLoop(K, kMeasurements, kControls), grid,
+                                                    mixed ? robust::RealParameters::AsReal : robust::RealParameters::AsComplex,
+                                                    false)
+                              .peakUpper;
+        EXPECT_NEAR(mu, mixed ? chosen->mixedMuPeak : chosen->muPeak, 1e-6 * mu);
+    }
+    ASSERT_FALSE(record.reductions.empty());
+    for (const ReducedDesign& r : record.reductions) {
+        SCOPED_TRACE(r.key);
+        EXPECT_EQ(packed(r.key).states(), r.order);
+        if (r.curve.smallestRobustOrderFullScalings) {
+            EXPECT_EQ(r.order, *r.curve.smallestRobustOrderFullScalings);
+            const auto point = std::find_if(r.curve.points.begin(), r.curve.points.end(),
+                                            [&](const auto& p) { return p.order == r.order; });
+            ASSERT_NE(point, r.curve.points.end());
+            EXPECT_LT(point->muUpperFullScalings, 1.0);
+        }
+    }
 }
 
 }  // namespace
