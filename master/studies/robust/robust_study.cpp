@@ -319,7 +319,10 @@ void runRobustStudy(const std::filesystem::path& folder) {
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
         "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + ", " +
         figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with k and b as repeated complex scalars, "
-        "with " + figure("mu_complex", "order") + "); mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
+        "with " + figure("mu_complex", "order") + " states: the D-step scales k and b as independent complex scalars with "
+        "diagonal D, a larger set than the repeated scalars a full D covers, so the iteration cannot trade where only "
+        "a full D would lower the bound; the repeated-scalar figure is an analysis of its controller, not its objective); "
+        "mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
         ", " + figure("mu_mixed", "robust_performance_mixed", "full_scaling_upper") + " with full D and G on the repeated k "
         "and b, with " + figure("mu_mixed", "order") + " states, by D-G-K iteration (dk_log_mixed.csv): each K-step scales "
         "the plant by a fitted D, normalises it by the last mixed peak and realises a smooth fitted G on each real "
