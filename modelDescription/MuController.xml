@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MuController" guid="{b7d2e0a4-5c31-4f8e-9a6b-2e4c8d1f7a05}" description="Complex mu controller of the robust study by DK iteration (am2, am3 -&gt; u), exact over each communication step" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MuController" guid="{b7d2e0a4-5c31-4f8e-9a6b-2e4c8d1f7a05}" description="Complex mu controller of the robust study by DK iteration with full D on the repeated k and b (am2, am3 -&gt; u), exact over each communication step" version="1.0" generationTool="avcosim" variableNamingConvention="flat" numberOfEventIndicators="0">
     <CoSimulation modelIdentifier="MuController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
     <UnitDefinitions>
         <Unit name="s">

@@ -150,7 +150,8 @@ void FullScalingPeak(benchmark::State& state) {
 BENCHMARK(FullScalingPeak)->Unit(benchmark::kMillisecond);
 
 // The whole DK iteration on the uncertain plant (60 frequencies, D-scales up to order 2), complex
-// (dgk:0) or D-G-K (dgk:1), then the balanced-truncation curve of the best mixed-mu controller.
+// (method:0), D-G-K (method:1) or complex with full D on k and b (method:2), then the
+// balanced-truncation curve of the best mixed-mu controller.
 // Each run prints its log.
 void DkIterationOnTheUncertainPlant(benchmark::State& state) {
     const robust::UncertainSystem P = uncertainGeneralizedPlant();
@@ -158,7 +159,9 @@ void DkIterationOnTheUncertainPlant(benchmark::State& state) {
     options.frequencies = lti::logspace(-2, 3, 60);
     options.maxIterations = 4;
     options.maxScalingOrder = 2;
-    options.method = state.range(0) ? robust::DkMethod::MixedMuDG : robust::DkMethod::ComplexMu;
+    constexpr robust::DkMethod kMethods[] = {robust::DkMethod::ComplexMu, robust::DkMethod::MixedMuDG,
+                                             robust::DkMethod::ComplexMuRepeatedScalars};
+    options.method = kMethods[state.range(0)];
     robust::DkResult dk;
     for (auto _ : state) {
         dk = robust::dkIteration(P, 2, 1, options);
@@ -185,7 +188,7 @@ void DkIterationOnTheUncertainPlant(benchmark::State& state) {
     state.counters["order"] = static_cast<double>(dk.controller.states());
     state.counters["iterations"] = static_cast<double>(dk.log.size());
 }
-BENCHMARK(DkIterationOnTheUncertainPlant)->Arg(0)->Arg(1)->ArgNames({"dgk"})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(DkIterationOnTheUncertainPlant)->Arg(0)->Arg(1)->Arg(2)->ArgNames({"method"})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -20,6 +20,8 @@ add_library(avcosim_robust STATIC
   magnitude_fit.cpp
   dg_scaling_fit.cpp
   g_scaling_transform.cpp
+  full_d_scaling_fit.cpp
+  soft_max_minimizer.cpp
   dk_iteration.cpp
   model_reduction.cpp
 )

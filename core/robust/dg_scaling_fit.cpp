@@ -3,6 +3,7 @@
 #include "frequency_response.hpp"
 #include "lti/frequency_response.hpp"
 #include "parallel_for.hpp"
+#include "soft_max_minimizer.hpp"
 
 #include <algorithm>
 #include <array>
@@ -42,12 +43,6 @@ struct Problem {
     Index gParameters() const { return Index(rows.size()) * poles(); }
 };
 
-struct Evaluation {
-    double value = 0.0;  // soft maximum
-    Eigen::VectorXd gradient;
-    double peak = 0.0;   // true maximum
-};
-
 // log d of every row of N at grid point k (zero beyond the rows of Delta).
 Eigen::VectorXd logD(const Problem& problem, const Eigen::VectorXd& x, Index k) {
     Eigen::VectorXd logd = Eigen::VectorXd::Zero(problem.N[k].rows());
@@ -66,7 +61,7 @@ Eigen::VectorXd gValues(const Problem& problem, const Eigen::VectorXd& x, Index 
 
 // The soft maximum of the bound over the grid and its gradient in the c's: with T = (N - jG) S,
 // S = (I + G^2)^(-1/2) and top singular vectors u, v, d sigma = Re(u^H dT v).
-Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, double tau) {
+Objective evaluate(const Problem& problem, const Eigen::VectorXd& x, double tau) {
     const std::size_t K = problem.N.size();
     const Index P = problem.poles();
     std::vector<double> norms(K);
@@ -100,13 +95,7 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, double tau
                 perUnitLogD * problem.bumps.row(Index(k)).transpose();
         }
     });
-    Evaluation e;
-    e.peak = *std::max_element(norms.begin(), norms.end());
-    double sum = 0.0;
-    for (double s : norms) sum += std::exp((s - e.peak) / tau);
-    e.value = e.peak + tau * std::log(sum);
-    e.gradient = Eigen::VectorXd::Zero(x.size());
-    for (std::size_t k = 0; k < K; ++k) e.gradient += (std::exp((norms[k] - e.peak) / tau) / sum) * gradients[k];
+    Objective e = softMaximum(norms, gradients, tau);
     e.value += kRidge * x.squaredNorm();
     e.gradient += 2.0 * kRidge * x;
     for (std::size_t k = 0; k < K; ++k) {
@@ -118,40 +107,6 @@ Evaluation evaluate(const Problem& problem, const Eigen::VectorXd& x, double tau
         }
     }
     return e;
-}
-
-// Quasi-Newton (BFGS) with a backtracking line search on the soft maximum at one temperature.
-Eigen::VectorXd minimize(const Problem& problem, Eigen::VectorXd x, double tau) {
-    Evaluation current = evaluate(problem, x, tau);
-    Eigen::MatrixXd H = Eigen::MatrixXd::Identity(x.size(), x.size());
-    for (int iteration = 0; iteration < kIterationsPerStage; ++iteration) {
-        Eigen::VectorXd direction = -H * current.gradient;
-        if (direction.dot(current.gradient) >= 0.0) {
-            H.setIdentity();
-            direction = -current.gradient;
-        }
-        double step = 1.0;
-        Evaluation next;
-        Eigen::VectorXd candidate;
-        bool accepted = false;
-        for (int halving = 0; halving < 30 && !accepted; ++halving, step *= 0.5) {
-            candidate = x + step * direction;
-            next = evaluate(problem, candidate, tau);
-            accepted = next.value <= current.value + 1e-4 * step * direction.dot(current.gradient);
-        }
-        if (!accepted) break;
-        const Eigen::VectorXd s = candidate - x, y = next.gradient - current.gradient;
-        const double sy = s.dot(y);
-        if (sy > 1e-12) {
-            const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(x.size(), x.size());
-            H = (I - s * y.transpose() / sy) * H * (I - y * s.transpose() / sy) + s * s.transpose() / sy;
-        }
-        const double improvement = current.value - next.value;
-        x = candidate;
-        current = next;
-        if (improvement < 1e-9) break;
-    }
-    return x;
 }
 
 }  // namespace
@@ -210,7 +165,8 @@ DgScaling fitDgScaling(const std::vector<Eigen::MatrixXcd>& N, const std::vector
 
     Eigen::VectorXd x = Eigen::VectorXd::Zero(problem.gParameters() + problem.groups * poles);
     if (x.size() > 0)
-        for (double tau : kTemperatures) x = minimize(problem, x, tau);
+        for (double tau : kTemperatures)
+            x = minimizeByBfgs([&](const Eigen::VectorXd& y) { return evaluate(problem, y, tau); }, x, kIterationsPerStage);
     result.peak = evaluate(problem, x, kTemperatures.back()).peak;
     for (std::size_t k = 0; k < N.size(); ++k) result.dFactors.push_back(logD(problem, x, Index(k)).head(realRows.size()).array().exp().matrix());
 

@@ -2,6 +2,7 @@
 
 #include "frequency_response.hpp"
 #include "dg_scaling_fit.hpp"
+#include "full_d_scaling_fit.hpp"
 #include "g_scaling_transform.hpp"
 #include "lti/frequency_response.hpp"
 #include "lti/interconnect.hpp"
@@ -43,6 +44,9 @@ lti::StateSpace diagonalScaling(const std::vector<lti::StateSpace>& scales, Inde
     s.outputs.clear();
     return s;
 }
+
+// Whether the method's objective is mixed mu.
+bool isMixed(DkMethod method) { return method == DkMethod::MixedMuDG || method == DkMethod::WeightedTowardsMixedMu; }
 
 // Which rows of Delta belong to real parameters.
 std::vector<bool> realRows(const BlockStructure& blocks) {
@@ -98,7 +102,8 @@ public:
             throw std::invalid_argument("dkIteration: the frequencies must be in increasing order");
         fitGrid_ = fitGrid(options.frequencies);
         if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0) ||
-            (options.method != DkMethod::ComplexMu && !options.evaluateMixedMu) || options.gScalingOrder < 1)
+            (isMixed(options.method) && !options.evaluateMixedMu) || options.gScalingOrder < 1 ||
+            options.fullScalingPoles < 0)
             throw std::invalid_argument("dkIteration: inconsistent options");
     }
 
@@ -123,7 +128,7 @@ public:
                 return result;
             }
             // The objective is mixed mu for the two mixed methods, complex mu otherwise.
-            const bool mixedObjective = options_.method != DkMethod::ComplexMu;
+            const bool mixedObjective = isMixed(options_.method);
             const auto best = [&] { return mixedObjective ? result.bestMixedMu : result.mu; };
             const double previousBest = best();
             record(result, iteration, step, orders, fitError, started);
@@ -146,6 +151,13 @@ private:
         step.stable = spectralAbscissa(closed.lft().A) < 0.0;
         if (!step.stable) throw std::runtime_error("the controller does not stabilise the unscaled plant");
         step.complexMu = robustPerformance(closed, options_.frequencies, RealParameters::AsComplex, false);
+        if (options_.method == DkMethod::ComplexMuRepeatedScalars) {
+            // The objective: the peak with full D on the repeated scalars (the points keep AB13MD's
+            // bounds and diagonal D, from which the next D-step starts).
+            const FullScalingPeak full = robustPerformanceFullScalings(closed, step.complexMu, RealParameters::AsComplex);
+            step.complexMu.peakUpper = full.upper;
+            step.complexMu.peakUpperFrequency = full.frequency;
+        }
         if (options_.evaluateMixedMu) {
             step.mixed = robustPerformance(closed, options_.frequencies, RealParameters::AsReal, false);
             step.mixedMu = step.mixed.peakUpper;
@@ -199,8 +211,48 @@ private:
     }
 
     lti::StateSpace scaledPlant(const Step& previous, std::vector<int>& orders, double& fitError) const {
-        return options_.method == DkMethod::MixedMuDG ? dgScaledPlant(previous, orders, fitError)
-                                                      : dScaledPlant(previous, orders, fitError);
+        switch (options_.method) {
+        case DkMethod::MixedMuDG: return dgScaledPlant(previous, orders, fitError);
+        case DkMethod::ComplexMuRepeatedScalars: return fullDScaledPlant(previous, orders, fitError);
+        default: return dScaledPlant(previous, orders, fitError);
+        }
+    }
+
+    // D-step with full D on the repeated scalars: the diagonal fits of the complex bound, then on
+    // each repeated block a mixing T_b fitted on the diagonally scaled closed loop; the block's
+    // rows are scaled by T_b diag(d), its columns by diag(d)^-1 T_b^-1.
+    lti::StateSpace fullDScaledPlant(const Step& previous, std::vector<int>& orders, double& fitError) const {
+        std::vector<lti::StateSpace> left, right;
+        fitDScales(previous.complexMu, left, right, orders, fitError);
+        const lti::StateSpace M = squaredForPerformance(plant_.closeLoop(previous.controller, ny_, nu_));
+        const BlockStructure blocks = plant_.blockStructure();
+        const auto offsets = blockOffsets(blocks);
+        std::vector<std::pair<Index, Index>> repeated;
+        for (std::size_t b = 0; b < blocks.size(); ++b)
+            if (blocks[b].kind == BlockKind::RepeatedReal && blocks[b].size > 1) repeated.push_back({offsets[b], blocks[b].size});
+        // Poles spread evenly in log frequency over the grid.
+        std::vector<double> poles;
+        const double lo = options_.frequencies.front(), hi = options_.frequencies.back();
+        for (int i = 0; i < options_.fullScalingPoles; ++i)
+            poles.push_back(lo * std::pow(hi / lo, (i + 0.5) / options_.fullScalingPoles));
+        const FullDScaling full = fitFullDScaling(scaledByFit(M, left, 1.0, true), fitGrid_.frequencies, repeated, poles);
+        for (const auto& factor : full.factors) orders.push_back(int(factor.states()));
+        std::vector<lti::StateSpace> rowScales, columnScales;
+        std::size_t next = 0;
+        for (Index row = 0; row < Index(left.size());) {
+            if (next < repeated.size() && repeated[next].first == row) {
+                const auto from = left.begin() + row, to = from + repeated[next].second;
+                rowScales.push_back(lti::series(lti::append({from, to}), full.factors[next]));
+                columnScales.push_back(lti::series(full.inverses[next],
+                                                   lti::append({right.begin() + row, right.begin() + row + repeated[next].second})));
+                row += repeated[next++].second;
+                continue;
+            }
+            rowScales.push_back(left[std::size_t(row)]);
+            columnScales.push_back(right[std::size_t(row)]);
+            ++row;
+        }
+        return scaledBy(columnScales, rowScales, plant_.lft().outputCount() - plant_.deltaChannels());
     }
 
     // D-step of complex mu: the plant becomes diag(D, I) P diag(D^-1, I) (diag(w D, w I, I) on the
@@ -248,16 +300,23 @@ private:
         return blocks;
     }
 
-    // D M D^-1 / beta over the fit grid, D the fitted scales (rows of Delta; 1 elsewhere).
+    // D M D^-1 / beta over the fit grid, D the fitted scales (rows of Delta; 1 elsewhere). A
+    // diagonal phase is a unitary similarity, which no diagonal D or G changes, so |D| does for
+    // those; a full mixing applied after D needs D's phase (withPhase).
     std::vector<Eigen::MatrixXcd> scaledByFit(const lti::StateSpace& M, const std::vector<lti::StateSpace>& left,
-                                              double beta) const {
+                                              double beta, bool withPhase = false) const {
         const FrequencyResponse response(M);
         std::vector<Eigen::MatrixXcd> N(fitGrid_.frequencies.size());
         parallelFor(N.size(), [&](std::size_t k) {
             const double w = fitGrid_.frequencies[k];
-            Eigen::VectorXd dh = Eigen::VectorXd::Ones(M.outputCount());
-            for (std::size_t i = 0; i < left.size(); ++i) dh(Index(i)) = std::abs(lti::freqResponse(left[i], w)(0, 0));
-            N[k] = dh.asDiagonal() * response.at(w) * dh.cwiseInverse().asDiagonal() / beta;
+            Eigen::VectorXcd dh = Eigen::VectorXcd::Ones(M.outputCount());
+            for (std::size_t i = 0; i < left.size(); ++i) dh(Index(i)) = lti::freqResponse(left[i], w)(0, 0);
+            if (withPhase) {
+                N[k] = dh.asDiagonal() * response.at(w) * dh.cwiseInverse().asDiagonal() / beta;
+                return;
+            }
+            const Eigen::VectorXd magnitude = dh.cwiseAbs();
+            N[k] = magnitude.asDiagonal() * response.at(w) * magnitude.cwiseInverse().asDiagonal() / beta;
         });
         return N;
     }

@@ -1,8 +1,8 @@
 // mu-synthesis by DK iteration: K-step = H-infinity synthesis on the scaled plant, D-step = the
 // mu upper bound's scalings over a frequency grid (increasing) fitted by stable rational functions,
-// weighted by (mu / peak mu)^2 and held flat beyond the grid. Three methods (DkMethod): complex mu
-// (the real parameters covered by complex scalars), D-G-K towards mixed mu, and a mu-K weighting
-// of the complex D-K step towards mixed mu.
+// weighted by (mu / peak mu)^2 and held flat beyond the grid. Four methods (DkMethod): complex mu
+// (the real parameters covered by independent complex scalars, or by repeated ones with full D),
+// D-G-K towards mixed mu, and a mu-K weighting of the complex D-K step towards mixed mu.
 #pragma once
 
 #include "hinf_synthesis.hpp"
@@ -16,6 +16,12 @@ namespace avcosim::robust {
 enum class DkMethod {
     // D-K: D of the complex bound; the iteration stops on complex mu.
     ComplexMu,
+    // D-K with each repeated real parameter as a repeated complex scalar: the diagonal D of the
+    // complex bound, then a full D on each repeated block, fitted to minimise the scaled peak
+    // (full_d_scaling_fit.hpp). The iteration stops on the complex bound with full D on those
+    // blocks (full_scaling_bound.hpp), the log's complex mu: a bound for a smaller set than
+    // ComplexMu's independent scalars.
+    ComplexMuRepeatedScalars,
     // D-G-K: each K-step scales the plant by a fitted D, normalises it by the last mixed peak and
     // realises a fitted G on the real channels through the J-spectral factor of its multiplier
     // (dg_scaling_fit.hpp, g_scaling_transform.hpp), so that the H-infinity norm bounds mixed mu.
@@ -37,12 +43,15 @@ struct DkOptions {
     bool evaluateMixedMu = true;      // mixed upper bound of each iteration's controller (required
                                       // by the two mixed methods)
     int gScalingOrder = 4;            // MixedMuDG: poles of each fitted G
+    int fullScalingPoles = 2;         // ComplexMuRepeatedScalars: poles of each full D (0: constant)
     HinfOptions hinf;
 };
 
 struct DkIterationLog {
     int iteration = 0;              // 0: H-infinity on the unscaled plant
-    double muPeak = 0.0;            // complex mu upper bound of the closed loop (robust performance)
+    // Complex mu upper bound of the closed loop (robust performance); with full D on the repeated
+    // scalars for ComplexMuRepeatedScalars.
+    double muPeak = 0.0;
     double muPeakFrequency = 0.0;
     double mixedMuPeak = 0.0;       // mixed upper bound (0 when not evaluated)
     double gamma = 0.0;             // verified gamma of the K-step on the scaled plant

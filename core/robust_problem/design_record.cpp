@@ -42,7 +42,8 @@ using Names = std::array<std::pair<Enum, const char*>, N>;
 
 constexpr Names<AccelerationModel, 2> kModels{{{AccelerationModel::Study, "study"},
                                                {AccelerationModel::WithForceTerms, "with_force_terms"}}};
-constexpr Names<robust::DkMethod, 3> kMethods{{{robust::DkMethod::ComplexMu, "complex_mu"},
+constexpr Names<robust::DkMethod, 4> kMethods{{{robust::DkMethod::ComplexMu, "complex_mu"},
+                                               {robust::DkMethod::ComplexMuRepeatedScalars, "complex_mu_repeated_scalars"},
                                                {robust::DkMethod::MixedMuDG, "mixed_mu_dg"},
                                                {robust::DkMethod::WeightedTowardsMixedMu, "weighted_towards_mixed_mu"}}};
 constexpr Names<ReductionSweep, 2> kSweeps{{{ReductionSweep::EveryOrder, "every_order"},

@@ -32,13 +32,15 @@ void runDk(DkRun& run, const robust::UncertainSystem& plant, const std::vector<d
 }
 
 const lti::StateSpace& designed(const DkRun& run) {
-    return run.method == robust::DkMethod::ComplexMu ? run.result.controller : run.result.bestMixedController;
+    const bool mixed = run.method == robust::DkMethod::MixedMuDG || run.method == robust::DkMethod::WeightedTowardsMixedMu;
+    return mixed ? run.result.bestMixedController : run.result.controller;
 }
 
 std::string describe(const DkRun& run) {
-    const char* method = run.method == robust::DkMethod::ComplexMu   ? "complex mu (DK)"
-                         : run.method == robust::DkMethod::MixedMuDG ? "mixed mu (D-G-K)"
-                                                                     : "mixed mu (DK weighted towards mixed mu)";
+    const char* method = run.method == robust::DkMethod::ComplexMu                  ? "complex mu (DK)"
+                         : run.method == robust::DkMethod::ComplexMuRepeatedScalars ? "complex mu (DK, full D on k and b)"
+                         : run.method == robust::DkMethod::MixedMuDG                ? "mixed mu (D-G-K)"
+                                                                                    : "mixed mu (DK weighted towards mixed mu)";
     return std::string(method) +
            (run.model == AccelerationModel::WithForceTerms ? ", accelerations with force terms" : "");
 }
@@ -82,7 +84,10 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
     };
     // On the force-terms model D-G-K progresses slowly (mixed mu 1.60 to 1.34 over six steps in a
     // development run), so that model's mixed design is the weighted D-K iteration.
-    d.dkRuns = {dkRun("mu_complex", "MuController", "dk_log.csv", Model::Study, DkMethod::ComplexMu),
+    // Annex A's complex design scales k and b as repeated complex scalars with full D, as the
+    // study's toolbox does; the force-terms one keeps independent scalars (diagonal D), which the
+    // build does in a quarter of the time.
+    d.dkRuns = {dkRun("mu_complex", "MuController", "dk_log.csv", Model::Study, DkMethod::ComplexMuRepeatedScalars),
                 dkRun("mu_mixed", "MixedMuController", "dk_log_mixed.csv", Model::Study, DkMethod::MixedMuDG),
                 dkRun("mu_force_terms", "MuForceTermsController", "dk_log_force_terms.csv", Model::WithForceTerms,
                       DkMethod::ComplexMu),

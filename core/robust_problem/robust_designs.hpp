@@ -1,7 +1,7 @@
 // The robust study's controllers, each timed and named for the plant (am2, am3 -> u):
-// - on Annex A's model: nominal H-infinity, complex mu by DK iteration, mixed mu by D-G-K
-//   iteration, and the smallest balanced truncation of the latter that keeps robust performance
-//   (from the whole mu-vs-order curve);
+// - on Annex A's model: nominal H-infinity, complex mu by DK iteration (full D on the repeated k
+//   and b), mixed mu by D-G-K iteration, and the smallest balanced truncation of the latter that
+//   keeps robust performance (from the whole mu-vs-order curve);
 // - on the accelerations as the plant unit measures them (the actuator force reaches am3): complex
 //   mu by DK iteration, mixed mu by DK weighted towards mixed mu, and the smallest robust
 //   truncation of the mixed one.

@@ -29,7 +29,7 @@ add_lti_controller_fmu(HinfController
   RESOURCE_DEPENDS robust_designs)
 add_lti_controller_fmu(MuController
   GUID "{b7d2e0a4-5c31-4f8e-9a6b-2e4c8d1f7a05}"
-  DESCRIPTION "Complex mu controller of the robust study by DK iteration (am2, am3 -> u), exact over each communication step"
+  DESCRIPTION "Complex mu controller of the robust study by DK iteration with full D on the repeated k and b (am2, am3 -> u), exact over each communication step"
   CONTROLLER_FILE mu_complex.json
   RESOURCES ${design_dir}/mu_complex.json
   RESOURCE_DEPENDS robust_designs)

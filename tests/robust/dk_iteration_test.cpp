@@ -17,9 +17,8 @@ namespace {
 // A small disturbance-rejection problem: G = 1/(s + a), a in [0.5, 1.5], an input-multiplicative
 // dynamic uncertainty weighted by 0.5 (s + 1)/(s + 10), performance WP (y + d) with integral-like
 // weight, control weight 0.1, measurement noise 0.01. Inputs [d, n, u], outputs [e1, e2, ym].
-UncertainSystem smallPlant() {
-    auto lag = [](const std::vector<double>& p) { return testing::lag(p, "up", "g"); };
-    const PulledOutParameters G = pullOutParameters(lag, {{"a", 1.0, 0.5, 1.5}});
+UncertainSystem smallPlant(const ParametricModel& model = [](const std::vector<double>& p) { return testing::lag(p, "up", "g"); }) {
+    const PulledOutParameters G = pullOutParameters(model, {{"a", 1.0, 0.5, 1.5}});
     const std::vector<lti::StateSpace> blocks{
         G.system,
         lti::sumblk("up = u + dT_in1"),
@@ -30,7 +29,15 @@ UncertainSystem smallPlant() {
         lti::staticGain(Eigen::MatrixXd::Constant(1, 1, 0.01), {"n"}, {"nu"}),
         lti::sumblk("ym = y + nu"),
     };
-    const lti::StateSpace M = lti::connect(blocks, {"a_in1", "dT_in1", "d", "n", "u"}, {"a_out1", "dT_out1", "e1", "e2", "ym"});
+    // The parameter's channels (a_in1, a_out1, ... one pair per time it enters) come first.
+    std::vector<std::string> inputs, outputs;
+    for (const auto& name : G.system.inputs)
+        if (name != "up") inputs.push_back(name);
+    for (const auto& name : G.system.outputs)
+        if (name != "g") outputs.push_back(name);
+    inputs.insert(inputs.end(), {"dT_in1", "d", "n", "u"});
+    outputs.insert(outputs.end(), {"dT_out1", "e1", "e2", "ym"});
+    const lti::StateSpace M = lti::connect(blocks, inputs, outputs);
     auto elements = G.parameters;
     elements.push_back(complexBlock("dT", 1, 1.0));
     return UncertainSystem(M, elements);
@@ -130,6 +137,48 @@ TEST(DkIteration, DgkLowersMixedMuAndReportsItsOwnFigure) {
     EXPECT_NEAR(mixed.peakUpper, dk.bestMixedMu, 1e-9 * dk.bestMixedMu);
 }
 
+// The small problem with G = 1/(s + a)^2: a enters twice, a repeated scalar of size 2.
+UncertainSystem repeatedParameterPlant() {
+    return smallPlant([](const std::vector<double>& p) {
+        lti::StateSpace g = testing::makeSystem((Eigen::MatrixXd(2, 2) << -p[0], 0.0, 1.0, -p[0]).finished(),
+                                                (Eigen::MatrixXd(2, 1) << 1.0, 0.0).finished(),
+                                                (Eigen::MatrixXd(1, 2) << 0.0, 1.0).finished(), Eigen::MatrixXd::Zero(1, 1));
+        g.inputs = {"up"};
+        g.outputs = {"g"};
+        return g;
+    });
+}
+
+// D-K with full D on the repeated scalar: every step stabilises the plant, the reported mu is
+// the full-D bound recomputed for the returned controller, it improves on the first step (1.444
+// to 1.079), and it ends below where D-K with independent scalars leaves that bound (1.083: a
+// small gap, as this problem's mu is set mostly by its complex block, mixed mu 1.079).
+TEST(DkIteration, FullDOnARepeatedScalarLowersItsBound) {
+    const UncertainSystem plant = repeatedParameterPlant();
+    ASSERT_EQ(plant.blockStructure().front().size, 2);
+    DkOptions options = smallOptions();
+    options.method = DkMethod::ComplexMuRepeatedScalars;
+    const DkResult dk = dkIteration(plant, 1, 1, options);
+    ASSERT_GE(dk.log.size(), 2u) << dk.stopReason;
+    for (const auto& e : dk.log) {
+        EXPECT_TRUE(e.closedLoopStable);
+        std::printf("full-D DK iteration %d: complex (full D) %.4f mixed %.4f gamma %.4f order %d, %.2f s\n", e.iteration,
+                    e.muPeak, e.mixedMuPeak, e.gamma, e.controllerOrder, e.seconds);
+    }
+    const auto fullD = [&](const lti::StateSpace& K) {
+        const UncertainSystem closed = plant.closeLoop(K, 1, 1);
+        return robustPerformanceFullScalings(closed, robustPerformance(closed, options.frequencies, RealParameters::AsComplex, false),
+                                             RealParameters::AsComplex)
+            .upper;
+    };
+    EXPECT_NEAR(fullD(dk.controller), dk.mu, 1e-9 * dk.mu);
+    EXPECT_LT(dk.mu, dk.log.front().muPeak);
+    DkOptions diagonal = smallOptions();
+    const double independentScalars = fullD(dkIteration(plant, 1, 1, diagonal).controller);
+    std::printf("full D of the diagonal-D design: %.4f\n", independentScalars);
+    EXPECT_LT(dk.mu, independentScalars);
+}
+
 TEST(DkIteration, InconsistentOptionsAreRefused) {
     DkOptions o = smallOptions();
     o.frequencies.clear();
@@ -143,6 +192,9 @@ TEST(DkIteration, InconsistentOptionsAreRefused) {
     EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
     o = smallOptions();
     o.gScalingOrder = 0;
+    EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
+    o = smallOptions();
+    o.fullScalingPoles = -1;
     EXPECT_THROW(dkIteration(smallPlant(), 1, 1, o), std::invalid_argument);
     o = smallOptions();
     std::swap(o.frequencies.front(), o.frequencies.back());

@@ -1,5 +1,6 @@
-// The packed DK design of the study improves on the unscaled design it starts from: the
-// H-infinity controller of the uncertain plant with unit uncertainty channels (DK's step 0).
+// The packed complex DK design of the study improves, in complex mu with k and b as repeated
+// scalars (its objective), on the unscaled design it starts from: the H-infinity controller of
+// the uncertain plant with unit uncertainty channels (DK's step 0).
 // A DK iteration that stops at its first D-K step packs that step-0 controller and fails here.
 // The record the study reads (designs.json) describes the packed controllers: the mu its DK logs
 // give for the chosen step is the mu recomputed here for the packed controller, and each
@@ -22,16 +23,19 @@ namespace {
 
 using testing::robustStudyStructure;
 
+// Complex mu with k and b as repeated complex scalars (full D): the packed complex design's objective.
+double repeatedScalarMu(const robust::UncertainSystem& plant, const lti::StateSpace& K, const std::vector<double>& grid) {
+    const robust::UncertainSystem loop = plant.closeLoop(K, kMeasurements, kControls);
+    const robust::MuAnalysis diagonal = robust::robustPerformance(loop, grid, robust::RealParameters::AsComplex, false);
+    return robust::robustPerformanceFullScalings(loop, diagonal, robust::RealParameters::AsComplex).upper;
+}
+
 TEST(PackedDkDesign, HasLowerComplexMuThanItsUnscaledStart) {
     const robust::UncertainSystem plant = uncertainGeneralizedPlant(robustStudyStructure(), studyParameters());
     const auto grid = analysisGrid(generalizedPlant(robustStudyStructure()));
     const lti::StateSpace start = robust::hinfSynthesis(plant.lft(), kMeasurements, kControls).controller;
     const lti::StateSpace packed = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/mu_complex.json");
-    const auto mu = [&](const lti::StateSpace& K) {
-        return robust::robustPerformance(plant.closeLoop(K, kMeasurements, kControls), grid,
-                                         robust::RealParameters::AsComplex, false)
-            .peakUpper;
-    };
+    const auto mu = [&](const lti::StateSpace& K) { return repeatedScalarMu(plant, K, grid); };
     const double startMu = mu(start), packedMu = mu(packed);
     EXPECT_LT(packedMu, 0.9 * startMu) << "unscaled start " << startMu << ", packed DK design " << packedMu;
     EXPECT_GT(packed.states(), start.states()) << "a D-K step adds the fitted scales' states";
@@ -48,17 +52,19 @@ TEST(PackedDesignRecord, DescribesThePackedControllers) {
         if (run.model != AccelerationModel::Study) continue;  // the force-terms designs: another plant
         SCOPED_TRACE(run.key);
         ASSERT_TRUE(run.failure.empty()) << run.failure;
-        const bool mixed = run.method != robust::DkMethod::ComplexMu;
+        const bool mixed = run.method == robust::DkMethod::MixedMuDG || run.method == robust::DkMethod::WeightedTowardsMixedMu;
         const auto chosen = std::min_element(run.result.log.begin(), run.result.log.end(), [&](const auto& a, const auto& b) {
             return mixed ? a.mixedMuPeak < b.mixedMuPeak : a.muPeak < b.muPeak;
         });
         ASSERT_NE(chosen, run.result.log.end());
         const lti::StateSpace K = packed(run.key);
         EXPECT_EQ(K.states(), chosen->controllerOrder);
-        const double mu = robust::robustPerformance(plant.closeLoop(K, kMeasurements, kControls), grid,
-                                                    mixed ? robust::RealParameters::AsReal : robust::RealParameters::AsComplex,
-                                                    false)
-                              .peakUpper;
+        const double mu = run.method == robust::DkMethod::ComplexMuRepeatedScalars
+                              ? repeatedScalarMu(plant, K, grid)
+                              : robust::robustPerformance(plant.closeLoop(K, kMeasurements, kControls), grid,
+                                                          mixed ? robust::RealParameters::AsReal : robust::RealParameters::AsComplex,
+                                                          false)
+                                    .peakUpper;
         EXPECT_NEAR(mu, mixed ? chosen->mixedMuPeak : chosen->muPeak, 1e-6 * mu);
     }
     ASSERT_FALSE(record.reductions.empty());

@@ -317,11 +317,11 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "which the nominal plant does not reach); the study's H-infinity 'controller gain of 6.23 at 1.95 rad/s' comes "
         "from its robust performance report (here mu RP mixed " + figure("hinf", "robust_performance_mixed", "upper") + " at " +
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
-        "states (here " + figure("mu_complex", "robust_performance_complex", "upper") + ", " +
-        figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with k and b as repeated complex scalars, "
-        "with " + figure("mu_complex", "order") + " states: the D-step scales k and b as independent complex scalars with "
-        "diagonal D, a larger set than the repeated scalars a full D covers, so the iteration cannot trade where only "
-        "a full D would lower the bound; the repeated-scalar figure is an analysis of its controller, not its objective); "
+        "states (here " + figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with k and b as "
+        "repeated complex scalars, the objective of its DK iteration (dk_log.csv: each D-step fits AB13MD's diagonal D, "
+        "then a full D on k's and b's blocks chosen to minimise the scaled peak), and " +
+        figure("mu_complex", "robust_performance_complex", "upper") + " with them as independent complex scalars, with " +
+        figure("mu_complex", "order") + " states; MATLAB's dksyn uses other grids and fits); "
         "mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
         ", " + figure("mu_mixed", "robust_performance_mixed", "full_scaling_upper") + " with full D and G on the repeated k "
         "and b, with " + figure("mu_mixed", "order") + " states, by D-G-K iteration (dk_log_mixed.csv): each K-step scales "
@@ -340,7 +340,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
         "Hermitian 3x3 D and G on each (core/robust/full_scaling_bound: bisection on the level, one DSDP semidefinite "
         "program per level, each accepted level rechecked by an eigenvalue decomposition of the LMI), taken where the "
         "AB13MD bound could hold the peak. For the complex problem the same with G = 0 bounds k and b as repeated complex "
-        "scalars, a smaller set than the independent complex scalars of AB13MD's complex column. The DK iterations and the table's 'upper' columns use AB13MD's bound; the reduced orders are chosen by the full-scaling one.");
+        "scalars, a smaller set than the independent complex scalars of AB13MD's complex column. The table's 'upper' columns and the DK iterations use AB13MD's bound, except the complex DK iteration on Annex A's model, which stops on the repeated-scalar bound; the reduced orders are chosen by the full-scaling one.");
     report.addParagraph(
         "Beyond the study: the same problem with the accelerations as the plant unit measures them (the actuator "
         "force on cart 3 reaches am3), each design analysed on that model. Complex mu (DK, dk_log_force_terms.csv): "
