@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -206,7 +207,13 @@ void runRobustStudy(const std::filesystem::path& folder) {
         m["controller"] = c.key + ".json";
         m["unit"] = run.controllerUnit;
         m["nominal_closed_loop_hinf"] = r.nominalPeak;
-        m["mu_upper"] = r.performanceMixed.peakUpper;
+        // The bracket of robust performance in the design's own terms: for Annex A's complex design,
+        // complex mu with k and b as repeated scalars (its objective), whose lower bound the mixed
+        // one is (a real perturbation lies in the complex set); mixed mu for the others.
+        const auto dk = std::find_if(designs.dkRuns.begin(), designs.dkRuns.end(), [&](const auto& d) { return d.key == c.key; });
+        const bool repeatedComplex = dk != designs.dkRuns.end() && dk->method == robust::DkMethod::ComplexMuRepeatedScalars;
+        m["mu_kind"] = repeatedComplex ? "complex, k and b as repeated scalars" : "mixed";
+        m["mu_upper"] = repeatedComplex ? r.performanceComplexFull.upper : r.performanceMixed.peakUpper;
         m["mu_lower"] = r.performanceMixed.peakLower;
         m["robust_performance_mixed"] = muFigures(r.performanceMixed);
         m["robust_performance_complex"] = muFigures(r.performanceComplex);
@@ -319,7 +326,8 @@ void runRobustStudy(const std::filesystem::path& folder) {
         figure("hinf", "robust_performance_mixed", "upper_frequency") + " rad/s); complex mu 1.2538 with 35 "
         "states (here " + figure("mu_complex", "robust_performance_complex", "full_scaling_upper") + " with k and b as "
         "repeated complex scalars, the objective of its DK iteration (dk_log.csv: each D-step fits AB13MD's diagonal D, "
-        "then a full D on k's and b's blocks chosen to minimise the scaled peak), and " +
+        "then a full D on k's and b's blocks chosen to minimise the scaled peak; its lower bound is the mixed one, " +
+        figure("mu_complex", "mu_lower") + ", a real perturbation), and " +
         figure("mu_complex", "robust_performance_complex", "upper") + " with them as independent complex scalars, with " +
         figure("mu_complex", "order") + " states; MATLAB's dksyn uses other grids and fits); "
         "mixed mu 0.8271 with 87 states (here " + figure("mu_mixed", "mu_upper") +
