@@ -45,8 +45,8 @@ lti::StateSpace diagonalScaling(const std::vector<lti::StateSpace>& scales, Inde
     return s;
 }
 
-// Whether the method's objective is mixed mu.
-bool isMixed(DkMethod method) { return method == DkMethod::MixedMuDG || method == DkMethod::WeightedTowardsMixedMu; }
+// A real parameter entering more than once: its block can take a full D.
+bool isRepeated(const UncertaintyBlock& block) { return block.kind == BlockKind::RepeatedReal && block.size > 1; }
 
 // Which rows of Delta belong to real parameters.
 std::vector<bool> realRows(const BlockStructure& blocks) {
@@ -102,7 +102,7 @@ public:
             throw std::invalid_argument("dkIteration: the frequencies must be in increasing order");
         fitGrid_ = fitGrid(options.frequencies);
         if (options.maxIterations < 0 || options.maxScalingOrder < 0 || !(options.relativeImprovement >= 0.0) ||
-            (isMixed(options.method) && !options.evaluateMixedMu) || options.gScalingOrder < 1 ||
+            (optimisesMixedMu(options.method) && !options.evaluateMixedMu) || options.gScalingOrder < 1 ||
             options.fullScalingPoles < 0)
             throw std::invalid_argument("dkIteration: inconsistent options");
     }
@@ -128,7 +128,7 @@ public:
                 return result;
             }
             // The objective is mixed mu for the two mixed methods, complex mu otherwise.
-            const bool mixedObjective = isMixed(options_.method);
+            const bool mixedObjective = optimisesMixedMu(options_.method);
             const auto best = [&] { return mixedObjective ? result.bestMixedMu : result.mu; };
             const double previousBest = best();
             record(result, iteration, step, orders, fitError, started);
@@ -229,7 +229,7 @@ private:
         const auto offsets = blockOffsets(blocks);
         std::vector<std::pair<Index, Index>> repeated;
         for (std::size_t b = 0; b < blocks.size(); ++b)
-            if (blocks[b].kind == BlockKind::RepeatedReal && blocks[b].size > 1) repeated.push_back({offsets[b], blocks[b].size});
+            if (isRepeated(blocks[b])) repeated.push_back({offsets[b], blocks[b].size});
         // Poles spread evenly in log frequency over the grid.
         std::vector<double> poles;
         const double lo = options_.frequencies.front(), hi = options_.frequencies.back();
@@ -238,19 +238,16 @@ private:
         const FullDScaling full = fitFullDScaling(scaledByFit(M, left, 1.0, true), fitGrid_.frequencies, repeated, poles);
         for (const auto& factor : full.factors) orders.push_back(int(factor.states()));
         std::vector<lti::StateSpace> rowScales, columnScales;
-        std::size_t next = 0;
-        for (Index row = 0; row < Index(left.size());) {
-            if (next < repeated.size() && repeated[next].first == row) {
-                const auto from = left.begin() + row, to = from + repeated[next].second;
-                rowScales.push_back(lti::series(lti::append({from, to}), full.factors[next]));
-                columnScales.push_back(lti::series(full.inverses[next],
-                                                   lti::append({right.begin() + row, right.begin() + row + repeated[next].second})));
-                row += repeated[next++].second;
+        for (std::size_t b = 0, mixing = 0; b < blocks.size(); ++b) {
+            const std::vector<lti::StateSpace> rows(left.begin() + offsets[b], left.begin() + offsets[b] + blocks[b].size),
+                columns(right.begin() + offsets[b], right.begin() + offsets[b] + blocks[b].size);
+            if (isRepeated(blocks[b])) {
+                rowScales.push_back(lti::series(lti::append(rows), full.factors[mixing]));
+                columnScales.push_back(lti::series(full.inverses[mixing++], lti::append(columns)));
                 continue;
             }
-            rowScales.push_back(left[std::size_t(row)]);
-            columnScales.push_back(right[std::size_t(row)]);
-            ++row;
+            rowScales.insert(rowScales.end(), rows.begin(), rows.end());
+            columnScales.insert(columnScales.end(), columns.begin(), columns.end());
         }
         return scaledBy(columnScales, rowScales, plant_.lft().outputCount() - plant_.deltaChannels());
     }
@@ -433,6 +430,10 @@ private:
 };
 
 }  // namespace
+
+bool optimisesMixedMu(DkMethod method) {
+    return method == DkMethod::MixedMuDG || method == DkMethod::WeightedTowardsMixedMu;
+}
 
 DkResult dkIteration(const UncertainSystem& plant, int nMeasurements, int nControls, const DkOptions& options) {
     return DkSolver(plant, nMeasurements, nControls, options).run();

@@ -33,6 +33,10 @@ enum class DkMethod {
     WeightedTowardsMixedMu,
 };
 
+// Whether the method's objective (and its chosen controller, DkResult::bestMixedController) is
+// mixed mu rather than complex mu.
+bool optimisesMixedMu(DkMethod method);
+
 struct DkOptions {
     DkMethod method = DkMethod::ComplexMu;
     std::vector<double> frequencies;  // grid of the D-step and of the mu checks (required)

@@ -32,8 +32,7 @@ void runDk(DkRun& run, const robust::UncertainSystem& plant, const std::vector<d
 }
 
 const lti::StateSpace& designed(const DkRun& run) {
-    const bool mixed = run.method == robust::DkMethod::MixedMuDG || run.method == robust::DkMethod::WeightedTowardsMixedMu;
-    return mixed ? run.result.bestMixedController : run.result.controller;
+    return robust::optimisesMixedMu(run.method) ? run.result.bestMixedController : run.result.controller;
 }
 
 std::string describe(const DkRun& run) {

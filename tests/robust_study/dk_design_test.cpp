@@ -52,7 +52,7 @@ TEST(PackedDesignRecord, DescribesThePackedControllers) {
         if (run.model != AccelerationModel::Study) continue;  // the force-terms designs: another plant
         SCOPED_TRACE(run.key);
         ASSERT_TRUE(run.failure.empty()) << run.failure;
-        const bool mixed = run.method == robust::DkMethod::MixedMuDG || run.method == robust::DkMethod::WeightedTowardsMixedMu;
+        const bool mixed = robust::optimisesMixedMu(run.method);
         const auto chosen = std::min_element(run.result.log.begin(), run.result.log.end(), [&](const auto& a, const auto& b) {
             return mixed ? a.mixedMuPeak < b.mixedMuPeak : a.muPeak < b.muPeak;
         });
