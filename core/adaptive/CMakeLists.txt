@@ -13,6 +13,7 @@ add_library(avcosim_adaptive STATIC
   sliding_dft.cpp
   transform_domain_fxlms.cpp
   rls.cpp
+  fast_rls.cpp
   rls_feedforward.cpp
   misalignment.cpp
   unit_support.cpp)

@@ -30,6 +30,15 @@ bool DivergenceGuard::finiteOr(FilterStatus failure, double value, const char* w
     return false;
 }
 
+bool DivergenceGuard::acceptPositive(double value, const char* what) {
+    if (!finiteOr(FilterStatus::diverged, value, what)) return false;
+    if (value > 0.0) return true;
+    std::ostringstream why;
+    why << what << " is " << value << ", not positive (numerical breakdown)";
+    fail(FilterStatus::diverged, why.str());
+    return false;
+}
+
 bool DivergenceGuard::bounded(double magnitude, const char* what) {
     if (!finiteOr(FilterStatus::diverged, magnitude, what)) return false;
     if (std::abs(magnitude) <= bound_) return true;

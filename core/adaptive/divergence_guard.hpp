@@ -37,6 +37,9 @@ public:
     bool acceptFinite(double value, const char* what) {
         return finiteOr(FilterStatus::diverged, value, what);
     }
+    // An internal quantity that is positive in exact arithmetic (an energy, a conversion factor):
+    // zero, negative or non-finite marks a numerical breakdown.
+    bool acceptPositive(double value, const char* what);
     // Counts updates so that a failure says when it happened.
     void countUpdate() { ++updates_; }
     void reset();

@@ -8,19 +8,18 @@
 
 namespace avcosim::adaptive {
 
-namespace {
-const RlsOptions& checked(const RlsOptions& o) {
-    if (o.order == 0) throw std::invalid_argument("RLS: order must be at least 1");
+const RlsOptions& checkedRlsOptions(const RlsOptions& o, const char* filterName) {
+    const std::string name(filterName);
+    if (o.order == 0) throw std::invalid_argument(name + ": order must be at least 1");
     if (!(o.forgettingFactor > 0.0 && o.forgettingFactor <= 1.0))
-        throw std::invalid_argument("RLS: forgetting factor must be in (0, 1]");
+        throw std::invalid_argument(name + ": forgetting factor must be in (0, 1]");
     if (!(o.initialInverseCovariance > 0.0) || !std::isfinite(o.initialInverseCovariance))
-        throw std::invalid_argument("RLS: initial inverse covariance must be positive and finite");
+        throw std::invalid_argument(name + ": initial inverse covariance must be positive and finite");
     return o;
 }
-}  // namespace
 
 Rls::Rls(const RlsOptions& options)
-    : options_(checked(options)),
+    : options_(checkedRlsOptions(options, "RLS")),
       weights_(Eigen::VectorXd::Zero(Eigen::Index(options.order))),
       root_(Eigen::MatrixXd::Identity(Eigen::Index(options.order), Eigen::Index(options.order)) *
             std::sqrt(options.initialInverseCovariance)),

@@ -22,6 +22,10 @@ struct RlsOptions {
     double divergenceBound = 1e12;       // on |prediction| and ||w||
 };
 
+// The options unchanged; throws std::invalid_argument naming filterName for an order of 0, a
+// forgetting factor outside (0, 1] or an initial inverse covariance that is not positive and finite.
+const RlsOptions& checkedRlsOptions(const RlsOptions& options, const char* filterName);
+
 class Rls {
 public:
     // Throws std::invalid_argument for bad options.

@@ -4,9 +4,16 @@
 
 namespace avcosim::adaptive {
 
+namespace {
+std::variant<Rls, FastRls> makeFilter(const RlsOptions& options, RlsAlgorithm algorithm) {
+    if (algorithm == RlsAlgorithm::fast) return std::variant<Rls, FastRls>(std::in_place_type<FastRls>, options);
+    return std::variant<Rls, FastRls>(std::in_place_type<Rls>, options);
+}
+}  // namespace
+
 RlsFeedforward::RlsFeedforward(const RlsOptions& options, const std::vector<double>& secondaryPathEstimate,
-                               std::vector<double> couplingPathEstimate)
-    : rls_(options),
+                               std::vector<double> couplingPathEstimate, RlsAlgorithm algorithm)
+    : rls_(makeFilter(options, algorithm)),
       regressors_(options.order, secondaryPathEstimate),
       secondaryPath_(secondaryPathEstimate, "secondary-path estimate"),
       guard_("RLS feedforward", options.divergenceBound) {
@@ -20,10 +27,11 @@ double RlsFeedforward::step(double measuredReference, double error) {
     compensated_ = coupling_ ? coupling_->compensate(measuredReference) : measuredReference;
     regressors_.push(compensated_);
     const double disturbance = error - secondaryPath_.predicted();
-    rls_.update(regressors_.filtered(), -disturbance);
+    if (Rls* squareRoot = squareRootFilter()) squareRoot->update(regressors_.filtered(), -disturbance);
+    else fastFilter()->update(regressors_.filtered()[0], -disturbance);
     double control = 0.0;
-    if (rls_.status() == FilterStatus::running) {
-        control = dot(rls_.weights(), regressors_.reference());
+    if (filterStatus() == FilterStatus::running) {
+        control = dot(weights(), regressors_.reference());
         if (!guard_.acceptOutput(control)) control = 0.0;
     }
     secondaryPath_.record(control);
@@ -31,16 +39,32 @@ double RlsFeedforward::step(double measuredReference, double error) {
     return control;
 }
 
-FilterStatus RlsFeedforward::status() const {
-    return guard_.running() ? rls_.status() : guard_.status();
+std::span<const double> RlsFeedforward::weights() const {
+    return std::visit([](const auto& filter) { return filter.weights(); }, rls_);
 }
 
+FilterStatus RlsFeedforward::filterStatus() const {
+    return std::visit([](const auto& filter) { return filter.status(); }, rls_);
+}
+
+void RlsFeedforward::observe(double measuredReference) {
+    if (!guard_.acceptInput(measuredReference, "reference")) return;
+    compensated_ = coupling_ ? coupling_->compensate(measuredReference) : measuredReference;
+    regressors_.push(compensated_);
+    if (FastRls* fast = fastFilter()) fast->observe(regressors_.filtered()[0]);
+    secondaryPath_.record(0.0);
+    if (coupling_) coupling_->record(0.0);
+}
+
+FilterStatus RlsFeedforward::status() const { return guard_.running() ? filterStatus() : guard_.status(); }
+
 const std::string& RlsFeedforward::message() const {
-    return guard_.running() ? rls_.message() : guard_.message();
+    return guard_.running() ? std::visit([](const auto& filter) -> const std::string& { return filter.message(); }, rls_)
+                            : guard_.message();
 }
 
 void RlsFeedforward::reset() {
-    rls_.reset();
+    std::visit([](auto& filter) { filter.reset(); }, rls_);
     regressors_.reset();
     secondaryPath_.reset();
     if (coupling_) coupling_->reset();

@@ -64,6 +64,28 @@ void loadTransform(StateReader& in, adaptive::SlidingDft& transform) {
     loadWeights(in, features.size(), [&](const std::vector<double>& f) { std::copy(f.begin(), f.end(), features.begin()); });
 }
 
+// The fast RLS beyond its weights: predictors, gain, energies, conversion factor, input line.
+void saveFastRls(StateWriter& out, const adaptive::FastRls& filter) {
+    const auto& s = filter.state();
+    saveWeights(out, s.forward);
+    saveWeights(out, s.backward);
+    saveWeights(out, s.gain);
+    out.value(s.forwardEnergy);
+    out.value(s.backwardEnergy);
+    out.value(s.conversion);
+    saveLine(out, filter.inputLine());
+}
+
+void loadFastRls(StateReader& in, adaptive::FastRls& filter) {
+    auto& s = filter.state();
+    for (auto* v : {&s.forward, &s.backward, &s.gain})
+        loadWeights(in, v->size(), [&](const std::vector<double>& saved) { *v = saved; });
+    in.value(s.forwardEnergy);
+    in.value(s.backwardEnergy);
+    in.value(s.conversion);
+    loadLine(in, filter.inputLine());
+}
+
 }  // namespace
 
 void saveFilter(StateWriter& out, const adaptive::Nlms& filter) {
@@ -125,23 +147,32 @@ void saveFilter(StateWriter& out, const adaptive::FeedbackTransformDomainFxLms& 
 void loadFilter(StateReader& in, adaptive::FeedbackTransformDomainFxLms& filter) { loadFilter(in, filter.filter()); }
 
 void saveFilter(StateWriter& out, const adaptive::RlsFeedforward& filter) {
-    const auto& root = filter.rls().covarianceRoot();
     saveWeights(out, filter.weights());
-    saveWeights(out, {root.data(), std::size_t(root.size())});
+    if (const auto* squareRoot = filter.squareRootFilter()) {
+        const auto& root = squareRoot->covarianceRoot();
+        saveWeights(out, {root.data(), std::size_t(root.size())});
+    } else {
+        saveFastRls(out, *filter.fastFilter());
+    }
     saveRegressors(out, filter.regressors());
     saveLine(out, filter.secondaryPath().controlHistory());
     if (const auto* coupling = filter.coupling()) saveLine(out, coupling->couplingPath().controlHistory());
 }
 
 void loadFilter(StateReader& in, adaptive::RlsFeedforward& filter) {
-    auto& rls = filter.rls();
-    loadWeights(in, rls.order(), [&](const std::vector<double>& w) {
-        rls.weightVector() = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
-    });
-    auto& root = rls.covarianceRoot();
-    loadWeights(in, std::size_t(root.size()), [&](const std::vector<double>& s) {
-        root = Eigen::Map<const Eigen::MatrixXd>(s.data(), root.rows(), root.cols());
-    });
+    if (auto* rls = filter.squareRootFilter()) {
+        loadWeights(in, rls->order(), [&](const std::vector<double>& w) {
+            rls->weightVector() = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
+        });
+        auto& root = rls->covarianceRoot();
+        loadWeights(in, std::size_t(root.size()), [&](const std::vector<double>& s) {
+            root = Eigen::Map<const Eigen::MatrixXd>(s.data(), root.rows(), root.cols());
+        });
+    } else {
+        auto& fast = *filter.fastFilter();
+        loadWeights(in, fast.order(), [&](const std::vector<double>& w) { fast.state().weights = w; });
+        loadFastRls(in, fast);
+    }
     loadRegressors(in, filter.regressors());
     loadLine(in, filter.secondaryPath().controlHistory());
     if (auto* coupling = filter.coupling()) loadLine(in, coupling->couplingPath().controlHistory());

@@ -1,5 +1,6 @@
 // Saving and restoring the internal state of the adaptive filters for fmi2Get/SetFMUstate:
-// weights, every delay line (storage and position), RLS's covariance root, the sliding transforms
+// weights, every delay line (storage and position), RLS's covariance root or the fast RLS's
+// predictors, gain and energies, the sliding transforms
 // and bin powers of the transform-domain form, and the excitation generator. Each load reads back exactly what the matching save wrote, and throws
 // fmi::UnitError when the saved sizes do not fit the filter (a state of another configuration).
 #pragma once
