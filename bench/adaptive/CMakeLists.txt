@@ -1,5 +1,8 @@
 add_executable(adaptive_bench adaptive_bench.cpp)
 target_link_libraries(adaptive_bench PRIVATE avcosim_adaptive benchmark::benchmark benchmark::benchmark_main)
+add_executable(fast_rls_long_run_bench fast_rls_long_run_bench.cpp)
+target_link_libraries(fast_rls_long_run_bench PRIVATE avcosim_adaptive benchmark::benchmark
+                      benchmark::benchmark_main)
 # The whole loop through the master and the packed units.
 if(TARGET avcosim_adaptive_studies)
   add_executable(adaptive_loop_bench adaptive_loop_bench.cpp)

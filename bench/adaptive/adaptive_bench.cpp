@@ -1,9 +1,11 @@
 // Time per sample of each adaptive filter at the study's lengths (Annexes B and C): NLMS 800,
-// FxLMS 500, feedback FxLMS 800, RLS 70, and the transform-domain modified forms at the lengths
-// the adaptive study gives them (640 feedforward with a 1600-tap coupling estimate, 800
-// feedback); path estimates of 900 taps as the study's NLMS secondary-path estimate, coupling
-// estimate of 800 taps. Figures are printed, not asserted.
+// FxLMS 500, feedback FxLMS 800, the transform-domain modified forms at the lengths the adaptive
+// study gives them (640 feedforward with a 1600-tap coupling estimate, 800 feedback), and both
+// RLS forms (square-root and fast) at the orders of the adaptive study's sweep, 70, 140, 300 and
+// 500, alone and as the whole feedforward controller; path estimates of 900 taps as the study's
+// NLMS secondary-path estimate, coupling estimate of 800 taps. Figures are printed, not asserted.
 #include "adaptive/feedback_fxlms.hpp"
+#include "adaptive/fast_rls.hpp"
 #include "adaptive/feedback_transform_domain_fxlms.hpp"
 #include "adaptive/fxlms.hpp"
 #include "adaptive/nlms.hpp"
@@ -111,15 +113,26 @@ static void BM_Rls(benchmark::State& state) {
     }
     reportPerSample(state, rls.status() == FilterStatus::running);
 }
-BENCHMARK(BM_Rls)->Arg(70);
+BENCHMARK(BM_Rls)->Arg(70)->Arg(140)->Arg(300)->Arg(500);
 
-// The whole controller of the RLS experiment: filtered reference, modified error, coupling removed.
+static void BM_FastRls(benchmark::State& state) {
+    FastRls rls({.order = std::size_t(state.range(0)), .forgettingFactor = 0.9999, .initialInverseCovariance = 1.0});
+    Signal x, d;
+    for (auto _ : state) benchmark::DoNotOptimize(rls.update(x.next(), d.next()));
+    reportPerSample(state, rls.status() == FilterStatus::running);
+}
+BENCHMARK(BM_FastRls)->Arg(70)->Arg(140)->Arg(300)->Arg(500);
+
+// The whole controller of the RLS experiment: filtered reference, modified error, coupling
+// removed; second argument 0 for the square-root form, 1 for the fast one.
 static void BM_RlsFeedforwardWithCoupling(benchmark::State& state) {
+    const auto algorithm = state.range(1) == 0 ? RlsAlgorithm::squareRoot : RlsAlgorithm::fast;
+    state.SetLabel(algorithm == RlsAlgorithm::fast ? "fast" : "square_root");
     RlsFeedforward controller({.order = std::size_t(state.range(0)), .forgettingFactor = 0.9999,
                                .initialInverseCovariance = 1.0},
-                              pathEstimate(900), pathEstimate(800));
+                              pathEstimate(900), pathEstimate(800), algorithm);
     Signal x, e;
     for (auto _ : state) benchmark::DoNotOptimize(controller.step(x.next(), 0.01 * e.next()));
     reportPerSample(state, controller.status() == FilterStatus::running);
 }
-BENCHMARK(BM_RlsFeedforwardWithCoupling)->Arg(70);
+BENCHMARK(BM_RlsFeedforwardWithCoupling)->ArgsProduct({{70, 140, 300, 500}, {0, 1}});
