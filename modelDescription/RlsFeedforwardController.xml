@@ -46,6 +46,9 @@
         <ScalarVariable name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed">
             <Real unit="s" start="0"/>
         </ScalarVariable>
+        <ScalarVariable name="algorithm" valueReference="10" description="least-squares filter: fast (O(order) per sample) or square_root (O(order^2)); the same fit (at forgettingFactor &lt; 1 the fast form&apos;s prior is P(0) = p0 diag(1, lambda, ..., lambda^(order-1)))" causality="parameter" variability="fixed">
+            <String start="fast"/>
+        </ScalarVariable>
     </ModelVariables>
     <ModelStructure>
         <Outputs>

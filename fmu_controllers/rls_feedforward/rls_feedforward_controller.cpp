@@ -1,6 +1,9 @@
 // RlsFeedforwardController: filtered-reference RLS feedforward control (Annex C3) in the
 // "modified" form, with optional compensation of the feedback coupling from the actuator to the
-// reference sensor (coupling-path estimate from an FIR file). Open loop (u = 0) until enableTime.
+// reference sensor (coupling-path estimate from an FIR file). Open loop (u = 0) until enableTime,
+// taking the reference in meanwhile so that the first fit has full regressors. The weights are
+// fitted by the fast transversal RLS (O(order) per sample; cheaper than the square-root form
+// from order 2 on, see bench/adaptive) or, on request, by the square-root RLS (O(order^2)).
 #include "adaptive/rls_feedforward.hpp"
 #include "adaptive_common/filter_state.hpp"
 #include "adaptive_common/sampled_unit.hpp"
@@ -38,18 +41,25 @@ public:
                                      .description = "FIR file of the feedback-coupling estimate u -> x (empty: no "
                                                     "compensation)"});
         declareEnableTime(r, enableTime_);
+        r.string(algorithm_, {.name = "algorithm", .causality = Causality::parameter, .variability = Variability::fixed,
+                              .description = "least-squares filter: fast (O(order) per sample) or square_root "
+                                             "(O(order^2)); the same fit (at forgettingFactor < 1 the fast form's prior is "
+                                             "P(0) = p0 diag(1, lambda, ..., lambda^(order-1)))"});
     }
 
     void initialize(const Context& context, double) override {
         if (order_ < 1)
             throw UnitError("RlsFeedforwardController: order must be at least 1, not " + std::to_string(order_));
+        if (algorithm_ != "fast" && algorithm_ != "square_root")
+            throw UnitError("RlsFeedforwardController: algorithm '" + algorithm_ + "' is not one of fast, square_root");
         std::vector<double> coupling;
         if (!couplingPathFile_.empty())
             coupling = loadPathParameter(context, couplingPathFile_, "couplingPathFile", "RlsFeedforwardController");
         filter_.emplace(adaptive::RlsOptions{.order = std::size_t(order_), .forgettingFactor = forgettingFactor_,
                                              .initialInverseCovariance = initialInverseCovariance_},
                         loadPathParameter(context, secondaryPathFile_, "secondaryPathFile", "RlsFeedforwardController"),
-                        std::move(coupling));
+                        std::move(coupling),
+                        algorithm_ == "fast" ? adaptive::RlsAlgorithm::fast : adaptive::RlsAlgorithm::squareRoot);
         control_ = 0.0;
         compensated_ = reference_;
     }
@@ -57,7 +67,9 @@ public:
     void doStep(double t, double h) override {
         requireSamplePeriod(h, "RlsFeedforwardController");
         if (!reachedTime(t, h, enableTime_)) {
+            filter_->observe(reference_);
             compensated_ = reference_;
+            requireRunning(filter_->status(), filter_->message());
             return;
         }
         control_ = filter_->step(reference_, error_);
@@ -75,6 +87,7 @@ private:
     double initialInverseCovariance_ = 2e-8;  // Annex C3: P0 = I / 5e7
     std::string secondaryPathFile_, couplingPathFile_;
     double enableTime_ = 0.0;
+    std::string algorithm_ = "fast";
     std::optional<adaptive::RlsFeedforward> filter_;
 };
 

@@ -123,7 +123,7 @@ TEST(AdaptiveUnits, RlsFeedforwardControllerWithCouplingMatchesTheCoreFilter) {
                              {"order", "16"}, {"initialInverseCovariance", "100"}});
     unit.exitInitializationMode();
     adaptive::RlsFeedforward core({.order = 16, .forgettingFactor = 1.0, .initialInverseCovariance = 100},
-                                  ringingPath(), coupling);
+                                  ringingPath(), coupling, adaptive::RlsAlgorithm::fast);  // the unit's default
     const LoopResult r = runLoop(unit, true, coupling, [&](double x, double e) { return core.step(x, e); }, 4000);
     EXPECT_LT(r.maxDifference, 1e-9);
     EXPECT_LT(r.lastPower, 1e-4 * r.firstPower) << "the loop did not converge";
