@@ -36,7 +36,7 @@ public:
     // couplingPathEstimate empty: the reference is used as measured.
     // Throws std::invalid_argument for bad options or a non-finite path estimate.
     RlsFeedforward(const RlsOptions& options, const std::vector<double>& secondaryPathEstimate,
-                   std::vector<double> couplingPathEstimate = {}, RlsAlgorithm algorithm = RlsAlgorithm::squareRoot);
+                   std::vector<double> couplingPathEstimate = {}, RlsAlgorithm algorithm = RlsAlgorithm::fast);
 
     // One sample: measured reference and residual in, control out (0 once failed).
     double step(double measuredReference, double error);

@@ -9,6 +9,7 @@ add_library(avcosim_adaptive_studies STATIC
   control_cases.cpp
   control_loops.cpp
   control_metrics.cpp
+  rls_order_sweep.cpp
   adaptive_study.cpp)
 target_link_libraries(avcosim_adaptive_studies PUBLIC avcosim_master avcosim_study_support avcosim_adaptive
                       avcosim_signal avcosim_plant_model avcosim_lti)

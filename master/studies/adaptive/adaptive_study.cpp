@@ -1,5 +1,6 @@
 #include "studies/adaptive/adaptive_study.hpp"
 
+#include "adaptive/fir_file.hpp"
 #include "adaptive/misalignment.hpp"
 #include "adaptive/unit_support.hpp"
 #include "signal/welch_psd.hpp"
@@ -7,11 +8,13 @@
 #include "studies/adaptive/control_metrics.hpp"
 #include "studies/adaptive/fir_response.hpp"
 #include "studies/adaptive/path_identification.hpp"
+#include "studies/adaptive/rls_order_sweep.hpp"
 #include "studies/adaptive/study_systems.hpp"
 #include "studies/study_report.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -155,8 +158,32 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
     std::string toneTable = "| controller | seconds after enabling until each tone of am2 stays within 3 dB of its final "
                             "amplitude (or below the noise), FIR / continuous (–: never) |\n|---|---|\n";
     std::vector<std::string> failures;
+    // One case on the continuous plant, scored. The forms that rebuild the disturbance as e - S_hat u
+    // (feedback, transform-domain, RLS) get the long secondary estimate: the 800-tap one's missing
+    // tail spoils that disturbance.
+    const auto runContinuous = [&](const ControlCase& c, int noiseSeed) {
+        const bool rebuilds = c.kind != ControllerKind::fxlms || c.transformDomain;
+        const LoopRecord r = runContinuousLoop(folder, c.key + "_continuous", c, kTiming,
+                                               rebuilds ? paths.longSecondaryFile : paths.secondaryFile,
+                                               paths.longCouplingFile, noiseSeed);
+        return score(folder, c.key + "_continuous", c, r, paths.truth.at("primary"), paths.truth.at("image"),
+                     paths.truth.at("secondary"));
+    };
+    const std::vector<ControlCase> cases = controlCases(kDisturbanceSeed);
+    // The RLS row's order from a sweep on the continuous plant, each run with the row's noise seed.
+    const auto rls = std::find_if(cases.begin(), cases.end(), [](const auto& c) { return c.kind == ControllerKind::rls; });
+    const int rlsNoiseSeed = 11 + int(rls - cases.begin());
+    const RlsOrderSweep rlsSweep = sweepRlsOrders(
+        *rls, {70, 140, 300, 500},
+        {adaptive::readFirFile(paths.longSecondaryFile).taps, adaptive::readFirFile(paths.longCouplingFile).taps},
+        [&](const ControlCase& c) {
+            const Scored s = runContinuous(c, rlsNoiseSeed);
+            return SweepRun{s.scores.attenuationDb, s.bestFixedDb, s.scores.timeTo3dB, toJson(c, s)};
+        });
+    results["rls_order_sweep"] = reportRlsOrderSweep(folder, report, rlsSweep);
     int noiseSeed = 11;
-    for (const ControlCase& c : controlCases(kDisturbanceSeed)) {
+    for (ControlCase c : cases) {
+        if (c.kind == ControllerKind::rls) c = rlsAtOrder(c, rlsSweep.chosenOrder, c.key);
         // A controller that fails (diverges) is reported, and the other runs go on.
         std::map<std::string, std::optional<Scored>> runs;
         const auto attempt = [&](const std::string& model, auto&& run) {
@@ -172,15 +199,7 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
             const LoopRecord r = runFirLoop(c, firPlant, firEstimates, kTiming, noiseSeed);
             return score(folder, c.key + "_fir", c, r, firPlant.primary, firPlant.image, firPlant.secondary);
         });
-        attempt("continuous", [&] {
-            // Both rebuild the disturbance as e - S_hat u, which the 800-tap estimate's missing tail spoils.
-            const bool feedback = c.kind == ControllerKind::feedbackFxlms || c.transformDomain;
-            const LoopRecord r = runContinuousLoop(folder, c.key + "_continuous", c, kTiming,
-                                                   feedback ? paths.longSecondaryFile : paths.secondaryFile,
-                                                   paths.longCouplingFile, noiseSeed);
-            return score(folder, c.key + "_continuous", c, r, paths.truth.at("primary"), paths.truth.at("image"),
-                         paths.truth.at("secondary"));
-        });
+        attempt("continuous", [&] { return runContinuous(c, noiseSeed); });
         const auto cell = [&](const std::string& model, auto&& value, const char* format, const char* unit) {
             return runs[model] ? fixed(value(*runs[model]), format) + unit : std::string("failed");
         };
@@ -247,12 +266,14 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
         "Feedback 800 (Annex C2): all six tones but 15 Hz on bins. The transform-domain units take their input in "
         "while the loop is open, so that they start with full transform windows. The feedforward transform-domain "
         "form compensates the coupling u -> am1 (a fast filter closes that loop and goes unstable without it, on "
-        "FIR models as on the continuous plant). RLS 70 taps, lambda = 1 (Annex C3), p0 = 1, modified "
-        "filtered-reference form. FIR loop: the four paths and the secondary-path estimate are the 800-tap NLMS "
+        "FIR models as on the continuous plant). RLS: the order the sweep below chooses (Annex C3: 70), lambda = "
+        "1 (Annex C3), p0 = 1, modified filtered-reference form, fitted by the fast transversal RLS, taking the "
+        "reference in while the loop is open so that its first fit has full regressors. FIR loop: the four paths and the secondary-path estimate are the 800-tap NLMS "
         "estimates identified here by co-simulation (as the study's FIR models); the coupling is in the reference "
         "only for the controllers that compensate it (Annex C3 models it; C1 has none). Continuous plant: 800-tap "
-        "secondary estimate, except the feedback forms, whose regenerated reference goes unstable with its truncated "
-        "tail and get a 1600-tap estimate; coupling compensation with a 1600-tap estimate; the plain FxLMS takes am1 "
+        "secondary estimate for the plain FxLMS; the forms that rebuild the disturbance as e - S_hat u (feedback, "
+        "transform-domain, RLS) get a 1600-tap estimate (the feedback forms' regenerated reference goes unstable with "
+        "the truncated tail); coupling compensation with a 1600-tap estimate; the plain FxLMS takes am1 "
         "as measured, coupling included (as Annex C1). Best fixed filter: the least-squares FIR of the same length "
         "and structure over the closed window (covariance method, regressors from before the window) with the "
         "expected cost of the sensor noise both sensors add (noise variance times the secondary path's "

@@ -132,6 +132,7 @@ void CoreController::observe(double reference, double error) {
 }
 
 adaptive::FilterStatus CoreController::status() const {
+    if (auto* f = std::get_if<adaptive::RlsFeedforward>(&filter_)) f->observe(reference);
     return std::visit([](const auto& f) { return f.status(); }, filter_);
 }
 

@@ -61,7 +61,8 @@ public:
     CoreController(const ControlCase& c, const PathEstimates& estimates);
     // Returns u(n); the feedback kind ignores the reference.
     double step(double reference, double error);
-    // While open: the transform-domain forms take their input in (as their units do); no-op otherwise.
+    // While open: the transform-domain forms and the RLS take their input in (as their units do);
+    // no-op otherwise.
     void observe(double reference, double error);
     adaptive::FilterStatus status() const;
     const std::string& message() const;
