@@ -81,8 +81,10 @@ std::vector<ControlCase> controlCases(std::uint64_t seed) {
     // time constant about L / mu = 2L samples (0.8 s at 640). The feedforward filter gets 640
     // features, two periods of the 5 Hz fundamental, so that every harmonic sits on a DFT bin; at
     // the study's 500 the harmonics fall between bins (3.2 Hz apart), the transform no longer
-    // separates them, and convergence is far slower (the 500-feature row shows it). 800 for the
-    // feedback form (Annex C2) puts all six tones but 15 Hz on bins (2 Hz apart).
+    // separates them, and convergence is far slower (the 500-feature row shows it). The feedback
+    // form gets 640 too, which puts all six of its tones on bins (2.5 Hz apart); at Annex C2's 800
+    // (bins 2 Hz apart) 15 Hz falls between two, and that row stayed 3.5 dB below the best fixed
+    // filter of its length on the continuous plant (47.1 against 51.0 dB).
     const auto feedforwardCase = [&](std::string key, std::string title, std::size_t length, double step,
                                      bool transformDomain) {
         return ControlCase{.key = std::move(key), .title = std::move(title), .kind = ControllerKind::fxlms,
@@ -90,17 +92,18 @@ std::vector<ControlCase> controlCases(std::uint64_t seed) {
                            .stepSize = step, .transformDomain = transformDomain,
                            .compensateCoupling = transformDomain, .studyAttenuationDb = 26.4};
     };
-    const auto feedbackCase = [&](std::string key, std::string title, double step, bool transformDomain) {
+    const auto feedbackCase = [&](std::string key, std::string title, std::size_t length, double step,
+                                  bool transformDomain) {
         return ControlCase{.key = std::move(key), .title = std::move(title), .kind = ControllerKind::feedbackFxlms,
-                           .disturbance = feedback, .toneFrequencies = six, .length = 800, .stepSize = step,
+                           .disturbance = feedback, .toneFrequencies = six, .length = length, .stepSize = step,
                            .transformDomain = transformDomain, .studyAttenuationDb = 20.0};
     };
     return {
         feedforwardCase("fxlms", "feedforward FxLMS, plain, 500 (reference am1)", 500, 0.002, false),
         feedforwardCase("fxlms_td", "feedforward FxLMS, transform-domain modified, 640", 640, 0.5, true),
         feedforwardCase("fxlms_td500", "feedforward FxLMS, transform-domain modified, 500", 500, 0.5, true),
-        feedbackCase("feedback_fxlms", "feedback FxLMS, plain, 800", 0.002, false),
-        feedbackCase("feedback_fxlms_td", "feedback FxLMS, transform-domain modified, 800", 0.5, true),
+        feedbackCase("feedback_fxlms", "feedback FxLMS, plain, 800", 800, 0.002, false),
+        feedbackCase("feedback_fxlms_td", "feedback FxLMS, transform-domain modified, 640", 640, 0.5, true),
         // lambda = 1 as Annex C3; p0 = 1 (a large initial inverse covariance: fast start, which the
         // modified filtered-reference form tolerates).
         ControlCase{.key = "rls", .title = "RLS feedforward with feedback-coupling compensation, 70",
@@ -129,10 +132,10 @@ double CoreController::step(double reference, double error) {
 void CoreController::observe(double reference, double error) {
     if (auto* f = std::get_if<adaptive::TransformDomainFxLms>(&filter_)) f->observe(reference);
     if (auto* f = std::get_if<adaptive::FeedbackTransformDomainFxLms>(&filter_)) f->observe(error);
+    if (auto* f = std::get_if<adaptive::RlsFeedforward>(&filter_)) f->observe(reference);
 }
 
 adaptive::FilterStatus CoreController::status() const {
-    if (auto* f = std::get_if<adaptive::RlsFeedforward>(&filter_)) f->observe(reference);
     return std::visit([](const auto& f) { return f.status(); }, filter_);
 }
 
