@@ -31,6 +31,16 @@
 // and 1, see fast_rls.cpp), and the conversion factor of each sample is recomputed from its
 // definition 1 / (1 + c . phi). The tests hold the filter against Rls and run it at lambda = 1 and
 // 0.9999 and on a nearly singular coloured reference; bench/adaptive runs it over 10^7 samples.
+//
+// Limits, seen in development runs; the square-root form is the robust choice for both.
+// (1) lambda < 1 on a reference with fewer exciting directions than taps in little noise (six
+// tones in noise 60 dB below them, 16 taps, lambda 0.9999): rounding errors still grow, by about
+// (1 - lambda) per sample, until a breakdown stops the filter with a message. (2) A start far from
+// well-conditioned, p0 times the first regressor's energy much above 1 (about 4e5 with 140 taps
+// at p0 = 1e3 on the adaptive study's filtered reference): the history term's correction cancels
+// most of the gain in the first samples, their rounding errors grow, and the a priori errors
+// drift from the square-root form's. At p0 = 1 with 300 taps on that reference they stay within
+// 5e-9 of each other (4e-6 of their rms) over 2.6e5 samples.
 #pragma once
 
 #include "adaptive/divergence_guard.hpp"
