@@ -64,25 +64,33 @@ void loadTransform(StateReader& in, adaptive::SlidingDft& transform) {
     loadWeights(in, features.size(), [&](const std::vector<double>& f) { std::copy(f.begin(), f.end(), features.begin()); });
 }
 
-// The fast RLS beyond its weights: predictors, gain, energies, conversion factor, input line.
+// The fast RLS beyond its weights: predictors, gain, energies, conversion factor, the history
+// term of its start, the update count and the input line.
 void saveFastRls(StateWriter& out, const adaptive::FastRls& filter) {
     const auto& s = filter.state();
-    saveWeights(out, s.forward);
-    saveWeights(out, s.backward);
-    saveWeights(out, s.gain);
+    for (const auto* v : {&s.forward, &s.backward, &s.gain, &s.history, &s.historyGain}) saveWeights(out, *v);
     out.value(s.forwardEnergy);
     out.value(s.backwardEnergy);
     out.value(s.conversion);
+    out.value(s.historyWeight);
+    out.value(s.updates);
     saveLine(out, filter.inputLine());
 }
 
 void loadFastRls(StateReader& in, adaptive::FastRls& filter) {
     auto& s = filter.state();
-    for (auto* v : {&s.forward, &s.backward, &s.gain})
+    for (auto* v : {&s.forward, &s.backward, &s.gain, &s.history, &s.historyGain})
         loadWeights(in, v->size(), [&](const std::vector<double>& saved) { *v = saved; });
     in.value(s.forwardEnergy);
     in.value(s.backwardEnergy);
     in.value(s.conversion);
+    in.value(s.historyWeight);
+    in.value(s.updates);
+    // What the recursions divide by or take as a weight must be in its exact range.
+    if (!(s.forwardEnergy > 0.0 && s.backwardEnergy > 0.0 && s.conversion > 0.0 && s.conversion <= 1.0 &&
+          s.historyWeight >= 0.0 && s.historyWeight <= 1.0))
+        throw UnitError("FMU state does not fit this configuration: fast RLS energies, conversion factor or history "
+                        "weight out of range");
     loadLine(in, filter.inputLine());
 }
 
@@ -94,6 +102,7 @@ void saveFilter(StateWriter& out, const adaptive::Nlms& filter) {
 }
 
 void loadFilter(StateReader& in, adaptive::Nlms& filter) {
+    filter.reset();
     loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.setWeights(w); });
     loadLine(in, filter.delayLine());
 }
@@ -104,6 +113,7 @@ void saveFilter(StateWriter& out, const adaptive::FxLms& filter) {
 }
 
 void loadFilter(StateReader& in, adaptive::FxLms& filter) {
+    filter.reset();
     loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.setWeights(w); });
     loadRegressors(in, filter.regressors());
 }
@@ -114,6 +124,7 @@ void saveFilter(StateWriter& out, const adaptive::FeedbackFxLms& filter) {
 }
 
 void loadFilter(StateReader& in, adaptive::FeedbackFxLms& filter) {
+    filter.reset();
     loadFilter(in, filter.fxlms());
     loadLine(in, filter.controlPath().controlHistory());
 }
@@ -130,9 +141,14 @@ void saveFilter(StateWriter& out, const adaptive::TransformDomainFxLms& filter) 
 }
 
 void loadFilter(StateReader& in, adaptive::TransformDomainFxLms& filter) {
+    filter.reset();
     loadWeights(in, filter.length(), [&](const std::vector<double>& w) { filter.weightVector() = w; });
     loadWeights(in, filter.binPowers().size(), [&](const std::vector<double>& p) { filter.binPowers() = p; });
     in.value(filter.powerWeightSum());
+    // Averages of squares, and the sum of the averaging weights: none of them negative.
+    const auto& powers = filter.binPowers();
+    if (filter.powerWeightSum() < 0.0 || std::any_of(powers.begin(), powers.end(), [](double p) { return p < 0.0; }))
+        throw UnitError("FMU state: a bin power or the power weight sum is negative");
     loadTransform(in, filter.referenceTransform());
     loadTransform(in, filter.filteredTransform());
     loadLine(in, filter.secondaryPathFilter().delayLine());
@@ -144,7 +160,10 @@ void saveFilter(StateWriter& out, const adaptive::FeedbackTransformDomainFxLms& 
     saveFilter(out, filter.filter());
 }
 
-void loadFilter(StateReader& in, adaptive::FeedbackTransformDomainFxLms& filter) { loadFilter(in, filter.filter()); }
+void loadFilter(StateReader& in, adaptive::FeedbackTransformDomainFxLms& filter) {
+    filter.reset();
+    loadFilter(in, filter.filter());
+}
 
 void saveFilter(StateWriter& out, const adaptive::RlsFeedforward& filter) {
     saveWeights(out, filter.weights());
@@ -160,6 +179,7 @@ void saveFilter(StateWriter& out, const adaptive::RlsFeedforward& filter) {
 }
 
 void loadFilter(StateReader& in, adaptive::RlsFeedforward& filter) {
+    filter.reset();
     if (auto* rls = filter.squareRootFilter()) {
         loadWeights(in, rls->order(), [&](const std::vector<double>& w) {
             rls->weightVector() = Eigen::Map<const Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
@@ -188,8 +208,16 @@ void loadRandom(StateReader& in, std::mt19937& generator, std::normal_distributi
     std::string saved;
     in.text(saved);
     std::istringstream text(saved);
-    text >> generator >> noise;
+    std::mt19937 savedGenerator;
+    std::normal_distribution<double> savedNoise;
+    text >> savedGenerator >> savedNoise;
     if (!text) throw UnitError("FMU state: the excitation generator's state cannot be read");
+    if (savedNoise.param() != noise.param())
+        throw UnitError("FMU state: the excitation was saved with mean " + std::to_string(savedNoise.mean()) +
+                        " and std " + std::to_string(savedNoise.stddev()) + ", this unit draws mean " +
+                        std::to_string(noise.mean()) + " and std " + std::to_string(noise.stddev()));
+    generator = savedGenerator;
+    noise = savedNoise;
 }
 
 }  // namespace avcosim::controllers

@@ -1,13 +1,24 @@
 #include "adaptive_common/sampled_unit.hpp"
 
-#include "adaptive/unit_support.hpp"
+#include "adaptive/study_sample_rate.hpp"
+#include "adaptive_common/path_parameter.hpp"
+#include "adaptive_common/shipped_path_estimates.hpp"
+
+#include <cmath>
+#include <sstream>
 
 namespace avcosim::controllers {
 
 using namespace avcosim::fmi;
 
 void requireSamplePeriod(double h, const std::string& unitName) {
-    if (auto why = adaptive::samplePeriodMismatch(h, adaptive::studySampleRate, unitName)) throw UnitError(*why);
+    const double period = 1.0 / adaptive::studySampleRate;
+    if (std::abs(h - period) <= 1e-9 * period) return;
+    std::ostringstream why;
+    why.precision(12);
+    why << unitName << " runs at " << adaptive::studySampleRate << " Hz and steps by exactly one sample period ("
+        << period << " s); communication step " << h << " s refused";
+    throw UnitError(why.str());
 }
 
 void requireRunning(adaptive::FilterStatus status, const std::string& message) {
@@ -34,8 +45,8 @@ void FxlmsParameters::declare(Registry& r) {
                             .variability = Variability::fixed, .description = "eps of the normalised step"});
     r.string(secondaryPathFile, {.name = "secondaryPathFile", .causality = Causality::parameter,
                                  .variability = Variability::fixed,
-                                 .description = "FIR file of the secondary-path estimate u -> e (relative to "
-                                                "resources/ or absolute)"});
+                                 .description = pathFileDescription("secondary-path estimate u -> e",
+                                                                    secondaryPathFile, "secondary")});
     declareEnableTime(r, enableTime);
     r.boolean(transformDomain, {.name = "transformDomain", .causality = Causality::parameter,
                                 .variability = Variability::fixed,
@@ -51,20 +62,23 @@ void FxlmsParameters::declare(Registry& r) {
 void FxlmsParameters::declareCouplingPath(Registry& r) {
     r.string(couplingPathFile, {.name = "couplingPathFile", .causality = Causality::parameter,
                                 .variability = Variability::fixed,
-                                .description = "transform-domain form: FIR file of the feedback-coupling estimate "
-                                               "u -> x, removed from the reference (empty: none)"});
+                                .description = "transform-domain form: " +
+                                               pathFileDescription("feedback-coupling estimate u -> x, removed "
+                                                                   "from the reference",
+                                                                   couplingPathFile, "coupling",
+                                                                   "the reference as measured")});
 }
 
-namespace {
-void requireLength(int length, const std::string& unitName) {
-    if (length < 1) throw UnitError(unitName + ": length must be at least 1, not " + std::to_string(length));
+std::size_t filterLength(int value, const std::string& unitName, const char* parameterName) {
+    if (value < 1 || value > kMaxFilterLength)
+        throw UnitError(unitName + ": " + parameterName + " must be between 1 and " + std::to_string(kMaxFilterLength) +
+                        " taps, not " + std::to_string(value));
+    return std::size_t(value);
 }
-}  // namespace
 
 adaptive::TransformDomainFxLmsOptions FxlmsParameters::transformDomainOptions(const std::string& unitName) const {
-    requireLength(length, unitName);
-    return {.length = std::size_t(length), .stepSize = stepSize, .leakage = leakage, .powerWindow = powerWindow,
-            .regularisation = regularisation};
+    return {.length = filterLength(length, unitName, "length"), .stepSize = stepSize, .leakage = leakage,
+            .powerWindow = powerWindow, .regularisation = regularisation};
 }
 
 std::vector<double> FxlmsParameters::couplingPath(const Context& context, const std::string& unitName) const {
@@ -75,23 +89,12 @@ std::vector<double> FxlmsParameters::couplingPath(const Context& context, const 
 }
 
 adaptive::FxLmsOptions FxlmsParameters::options(const std::string& unitName) const {
-    requireLength(length, unitName);
-    return {.length = std::size_t(length), .stepSize = stepSize, .leakage = leakage, .normalised = normalised,
-            .regularisation = regularisation};
+    return {.length = filterLength(length, unitName, "length"), .stepSize = stepSize, .leakage = leakage,
+            .normalised = normalised, .regularisation = regularisation};
 }
 
 std::vector<double> FxlmsParameters::secondaryPath(const Context& context, const std::string& unitName) const {
     return loadPathParameter(context, secondaryPathFile, "secondaryPathFile", unitName);
-}
-
-std::vector<double> loadPathParameter(const Context& context, const std::string& fileName,
-                                      const std::string& parameterName, const std::string& unitName) {
-    try {
-        return adaptive::loadPathEstimate(fileName, context.resourceDirectory(), parameterName,
-                                          adaptive::studySampleRate);
-    } catch (const std::exception& e) {
-        throw UnitError(unitName + ": " + e.what());
-    }
 }
 
 UnitInfo adaptiveUnitInfo(const std::string& modelIdentifier, const std::string& guid,

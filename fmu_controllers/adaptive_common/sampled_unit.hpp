@@ -6,6 +6,8 @@
 #include "adaptive/divergence_guard.hpp"
 #include "adaptive/fxlms.hpp"
 #include "adaptive/transform_domain_fxlms.hpp"
+#include "adaptive_common/path_parameter.hpp"
+#include "adaptive_common/shipped_path_estimates.hpp"
 #include "avcosim/fmi/unit.hpp"
 
 #include <string>
@@ -21,17 +23,29 @@ inline bool reachedTime(double t, double h, double time) { return t >= time - 0.
 // Throws fmi::UnitError with the filter's message unless it is still running.
 void requireRunning(adaptive::FilterStatus status, const std::string& message);
 
+// The longest filter an adaptive unit builds, in taps: 41 s of response at 1600 Hz, where the
+// study's paths decay within 4 s (6400 taps). The bound keeps a bad parameter, or one from a
+// damaged FMU state, from asking for gigabytes.
+inline constexpr int kMaxFilterLength = 65536;
+
+// value as a filter length; throws fmi::UnitError naming the unit and the parameter unless
+// 1 <= value <= kMaxFilterLength.
+std::size_t filterLength(int value, const std::string& unitName, const char* parameterName);
+
 // Declares the enableTime parameter (seconds; the unit outputs 0 and does not adapt before it).
 void declareEnableTime(fmi::Registry& registry, double& enableTime);
 
-// The parameters of the two FxLMS units, with the study's Annex C1 values as defaults.
+// The parameters of the two FxLMS units. Defaults: Annex C1's length, and the adaptive study's
+// settings for the plant whose shipped 800-tap secondary-path estimate they take: a step
+// normalised by the filtered-reference power, mu = 0.002 (Annex C's unnormalised 2.5e-7 and
+// 1.8e-7 belong to its unit-norm FIR models).
 struct FxlmsParameters {
     int length = 500;
-    double stepSize = 2.5e-7;
+    double stepSize = 0.002;
     double leakage = 1.0;
-    bool normalised = false;
+    bool normalised = true;
     double regularisation = 1e-6;
-    std::string secondaryPathFile;
+    std::string secondaryPathFile = kSecondaryPath800.file;  // shipped in resources/
     double enableTime = 0.0;
     // The transform-domain modified form (TransformDomainFxLms): stepSize is then its mu in
     // (0, 2) and regularisation its floor as a fraction of the mean bin power.
@@ -42,9 +56,9 @@ struct FxlmsParameters {
     void declare(fmi::Registry& registry);
     // Units with a reference input only.
     void declareCouplingPath(fmi::Registry& registry);
-    // Throws fmi::UnitError for a bad length; FxLmsOptions checks the rest.
+    // Throws fmi::UnitError for a bad length (filterLength); FxLmsOptions checks the rest.
     adaptive::FxLmsOptions options(const std::string& unitName) const;
-    // Throws fmi::UnitError for a bad length; TransformDomainFxLmsOptions checks the rest.
+    // Throws fmi::UnitError for a bad length (filterLength); TransformDomainFxLmsOptions checks the rest.
     adaptive::TransformDomainFxLmsOptions transformDomainOptions(const std::string& unitName) const;
     // The estimate named by couplingPathFile, empty when none is named. Throws fmi::UnitError
     // when one is named for the plain form, which does not compensate the coupling.
@@ -52,11 +66,6 @@ struct FxlmsParameters {
     // The estimate named by secondaryPathFile (see loadPathParameter).
     std::vector<double> secondaryPath(const fmi::Context& context, const std::string& unitName) const;
 };
-
-// Reads the FIR file named by a file parameter (relative names in resources/), as a UnitError
-// naming the unit and the parameter when it is missing or malformed.
-std::vector<double> loadPathParameter(const fmi::Context& context, const std::string& fileName,
-                                      const std::string& parameterName, const std::string& unitName);
 
 // The unit facts all adaptive units share: fixed step of one sample period, FMU state
 // supported, seconds declared, default experiment at the sample rate.

@@ -57,7 +57,8 @@ void ThreeCartPlant::declare(fmi::Registry& r) {
     r.real(fs_, output("fs", "N", "actuator force on the actuator's cart"));
 
     r.string(structure_, parameter("structure", "",
-                                   "robust_study or adaptive_study (shipped in resources/), or the path of a URDF file"));
+                                   "robust_study or adaptive_study (shipped in resources/), or a URDF file: relative to "
+                                   "resources/, an absolute path or a file: URI"));
     for (std::size_t i = 0; i < kCarts; ++i) {
         const auto n = std::to_string(i + 1);
         r.real(overrides_.masses[i], parameter("m" + n, "kg", "mass of cart " + n + kOverrideNote));
@@ -91,8 +92,8 @@ void ThreeCartPlant::declare(fmi::Registry& r) {
 
 std::filesystem::path ThreeCartPlant::structureFile(const fmi::Context& context) const {
     for (const auto* shipped : {"robust_study", "adaptive_study"})
-        if (structure_ == shipped) return std::filesystem::path(context.resourceDirectory()) / (structure_ + ".urdf");
-    return structure_;
+        if (structure_ == shipped) return context.resourceFile(structure_ + ".urdf");
+    return context.resourceFile(structure_);
 }
 
 void ThreeCartPlant::initialize(const fmi::Context& context, double) {
@@ -105,7 +106,11 @@ void ThreeCartPlant::initialize(const fmi::Context& context, double) {
         bindAccelerometers();
         dynamics_.emplace(model_);
         chooseStepper(context);
-        if (delayBufferLength_ < 1) throw fmi::UnitError("delayBufferLength must be >= 1");
+        // 2^20 steps: a delay of 1 s at a microsecond step, 16 MB of samples.
+        constexpr int maxDelaySteps = 1 << 20;
+        if (delayBufferLength_ < 1 || delayBufferLength_ > maxDelaySteps)
+            throw fmi::UnitError("delayBufferLength must be between 1 and " + std::to_string(maxDelaySteps) + ", not " +
+                                 std::to_string(delayBufferLength_));
         delay_.emplace(inputDelay_, static_cast<std::size_t>(delayBufferLength_));
         noise_.emplace(sensorNoiseStd_, static_cast<std::uint64_t>(static_cast<std::uint32_t>(noiseSeed_)));
     } catch (const fmi::UnitError&) {

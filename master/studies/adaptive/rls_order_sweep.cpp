@@ -2,7 +2,7 @@
 
 #include "adaptive/path_contribution.hpp"
 #include "adaptive/rls_feedforward.hpp"
-#include "studies/adaptive/fir_response.hpp"
+#include "studies/common/fir_response.hpp"
 
 #include <algorithm>
 #include <ctime>

@@ -4,8 +4,8 @@
 // the sweep's best attenuation is chosen, so that the row pays for no taps that do not help.
 #pragma once
 
-#include "studies/adaptive/control_cases.hpp"
-#include "studies/study_report.hpp"
+#include "studies/common/control_cases.hpp"
+#include "studies/common/study_report.hpp"
 
 #include <nlohmann/json.hpp>
 
