@@ -10,3 +10,7 @@ add_test(NAME RlsFeedforwardController.conformance_square_root
          COMMAND conformance ${AVCOSIM_FMU_DIR}/RlsFeedforwardController.fmu algorithm=square_root)
 add_test(NAME RlsFeedforwardController.fmi3.conformance_square_root
          COMMAND conformance ${AVCOSIM_FMU_DIR}/fmi3/RlsFeedforwardController.fmu algorithm=square_root)
+# The fast form started from observed samples (enableTime after the first steps): its FMU state
+# then carries the history term of that start.
+add_test(NAME RlsFeedforwardController.conformance_observed_start
+         COMMAND conformance ${AVCOSIM_FMU_DIR}/RlsFeedforwardController.fmu enableTime=0.002)
