@@ -30,7 +30,10 @@
             <Start value="coupling_path_1600.json"/>
         </String>
         <Float64 name="enableTime" valueReference="9" description="time from which the controller adapts and acts (u = 0 before)" causality="parameter" variability="fixed" unit="s" start="0"/>
-        <Float64 name="time" valueReference="10" description="simulation time (the independent variable)" causality="independent" variability="continuous"/>
+        <String name="algorithm" valueReference="10" description="least-squares filter: fast (O(order) per sample) or square_root (O(order^2)); the same fit (at forgettingFactor &lt; 1 the fast form&apos;s prior is P(0) = p0 diag(1, lambda, ..., lambda^(order-1)))" causality="parameter" variability="fixed">
+            <Start value="fast"/>
+        </String>
+        <Float64 name="time" valueReference="11" description="simulation time (the independent variable)" causality="independent" variability="continuous"/>
     </ModelVariables>
     <ModelStructure>
         <Output valueReference="2" dependencies=""/>

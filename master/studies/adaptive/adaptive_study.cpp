@@ -1,10 +1,12 @@
 #include "studies/adaptive/adaptive_study.hpp"
 
+#include "adaptive/fir_file.hpp"
 #include "adaptive/misalignment.hpp"
 #include "adaptive/unit_support.hpp"
 #include "signal/welch_psd.hpp"
 #include "studies/adaptive/control_loops.hpp"
 #include "studies/adaptive/control_metrics.hpp"
+#include "studies/adaptive/rls_order_sweep.hpp"
 #include "studies/common/fir_response.hpp"
 #include "studies/common/path_identification.hpp"
 #include "studies/common/study_report.hpp"
@@ -12,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -137,6 +140,18 @@ nlohmann::ordered_json toJson(const ControlCase& c, const Scored& s) {
             {"psd_csv", s.psdCsv}};
 }
 
+// The case on the continuous plant, scored. The forms that rebuild the disturbance as e - S_hat u
+// (feedback, transform-domain, RLS) get the long secondary estimate: the 800-tap one's missing
+// tail spoils that disturbance.
+Scored runContinuous(const std::filesystem::path& folder, const ControlCase& c, const Paths& paths, int noiseSeed) {
+    const bool rebuilds = c.kind != ControllerKind::fxlms || c.transformDomain;
+    const LoopRecord r = runContinuousLoop(folder, c.key + "_continuous", c, kTiming,
+                                           rebuilds ? paths.longSecondaryFile : paths.secondaryFile,
+                                           paths.longCouplingFile, noiseSeed);
+    return score(folder, c.key + "_continuous", c, r, paths.truth.at("primary"), paths.truth.at("image"),
+                 paths.truth.at("secondary"));
+}
+
 // The scored runs of one case by loop ("fir", "continuous"); empty for a loop that failed.
 using CaseRuns = std::map<std::string, std::optional<Scored>>;
 
@@ -161,15 +176,7 @@ CaseRuns runCase(const std::filesystem::path& folder, const ControlCase& c, cons
         const LoopRecord r = runFirLoop(c, firPlant, firEstimates, kTiming, noiseSeed);
         return score(folder, c.key + "_fir", c, r, firPlant.primary, firPlant.image, firPlant.secondary);
     });
-    attempt("continuous", [&] {
-        // Both rebuild the disturbance as e - S_hat u, which the 800-tap estimate's missing tail spoils.
-        const bool feedback = c.kind == ControllerKind::feedbackFxlms || c.transformDomain;
-        const LoopRecord r = runContinuousLoop(folder, c.key + "_continuous", c, kTiming,
-                                               feedback ? paths.longSecondaryFile : paths.secondaryFile,
-                                               paths.longCouplingFile, noiseSeed);
-        return score(folder, c.key + "_continuous", c, r, paths.truth.at("primary"), paths.truth.at("image"),
-                     paths.truth.at("secondary"));
-    });
+    attempt("continuous", [&] { return runContinuous(folder, c, paths, noiseSeed); });
     return runs;
 }
 
@@ -236,22 +243,29 @@ void describe(StudyReport& report, const std::string& table, const std::string& 
     report.addParagraph(
         "Settings chosen for this plant. Plain forms (as the study ran them): FxLMS 500 taps, feedback FxLMS 800 taps "
         "(Annex C lengths), step normalised by the filtered-reference power, mu = 0.002 (the study's plain steps "
-        "2.5e-7 and 1.8e-7 belong to its unit-norm FIR models; mu = 0.01 diverged). Transform-domain modified forms "
+        "2.5e-7 and 1.8e-7 belong to its unit-norm FIR models; mu = 0.01 diverged). They stay far below their best "
+        "fixed filters: the step is bounded by the secondary path's 27 Hz resonance, where the filtered reference "
+        "carries most of its power, so tones away from the resonances adapt with time constants of hundreds of "
+        "seconds (the tone table below). Transform-domain modified forms "
         "(TransformDomainFxLms): the weights act on the sliding DFT of the reference, each bin's step is divided by "
         "its filtered-reference power (averaged over 1 s, floor 1e-3 of the mean bin power), and the error is rebuilt "
         "for the current weights, so the step bound is that of NLMS (mu < 2) instead of one set by the secondary "
         "path's delay and its 27 Hz resonance; mu = 0.5 (a quarter of the bound) gives every bin a time constant of "
         "about 2L samples. Feedforward length 640 = two periods of the 5 Hz fundamental, so that every harmonic sits "
         "on a bin; at the study's 500 they fall between bins and the transform no longer separates them (the 500 row). "
-        "Feedback 800 (Annex C2): all six tones but 15 Hz on bins. The transform-domain units take their input in "
+        "Feedback 640 as well, which puts all six of its tones on bins; at Annex C2's 800 (bins 2 Hz apart) 15 Hz "
+        "falls between two and the row stayed 3.5 dB below its best fixed filter on the continuous plant (47.1 against "
+        "51.0 dB). The transform-domain units take their input in "
         "while the loop is open, so that they start with full transform windows. The feedforward transform-domain "
         "form compensates the coupling u -> am1 (a fast filter closes that loop and goes unstable without it, on "
-        "FIR models as on the continuous plant). RLS 70 taps, lambda = 1 (Annex C3), p0 = 1, modified "
-        "filtered-reference form. FIR loop: the four paths and the secondary-path estimate are the 800-tap NLMS "
+        "FIR models as on the continuous plant). RLS: the order the sweep above chooses (Annex C3: 70), lambda = "
+        "1 (Annex C3), p0 = 1, modified filtered-reference form, fitted by the fast transversal RLS, taking the "
+        "reference in while the loop is open so that its first fit has full regressors. FIR loop: the four paths and the secondary-path estimate are the 800-tap NLMS "
         "estimates identified here by co-simulation (as the study's FIR models); the coupling is in the reference "
         "only for the controllers that compensate it (Annex C3 models it; C1 has none). Continuous plant: 800-tap "
-        "secondary estimate, except the feedback forms, whose regenerated reference goes unstable with its truncated "
-        "tail and get a 1600-tap estimate; coupling compensation with a 1600-tap estimate; the plain FxLMS takes am1 "
+        "secondary estimate for the plain FxLMS; the forms that rebuild the disturbance as e - S_hat u (feedback, "
+        "transform-domain, RLS) get a 1600-tap estimate (the feedback forms' regenerated reference goes unstable with "
+        "the truncated tail); coupling compensation with a 1600-tap estimate; the plain FxLMS takes am1 "
         "as measured, coupling included (as Annex C1). Best fixed filter: the least-squares FIR of the same length "
         "and structure over the closed window (covariance method, regressors from before the window) with the "
         "expected cost of the sensor noise both sensors add (noise variance times the secondary path's "
@@ -274,8 +288,21 @@ void runAdaptiveStudy(const std::filesystem::path& folder) {
     std::string toneTable = "| controller | seconds after enabling until each tone of am2 stays within 3 dB of its final "
                             "amplitude (or below the noise), FIR / continuous (–: never) |\n|---|---|\n";
     std::vector<std::string> failures;
+    const std::vector<ControlCase> cases = controlCases(kDisturbanceSeed);
+    // The RLS row's order from a sweep on the continuous plant, each run with the row's noise seed.
+    const auto rls = std::find_if(cases.begin(), cases.end(), [](const auto& c) { return c.kind == ControllerKind::rls; });
+    const int rlsNoiseSeed = 11 + int(rls - cases.begin());
+    const RlsOrderSweep rlsSweep = sweepRlsOrders(
+        *rls, {70, 140, 300, 500},
+        {adaptive::readFirFile(paths.longSecondaryFile).taps, adaptive::readFirFile(paths.longCouplingFile).taps},
+        [&](const ControlCase& c) {
+            const Scored s = runContinuous(folder, c, paths, rlsNoiseSeed);
+            return SweepRun{s.scores.attenuationDb, s.bestFixedDb, s.scores.timeTo3dB, toJson(c, s)};
+        });
+    results["rls_order_sweep"] = reportRlsOrderSweep(folder, report, rlsSweep);
     int noiseSeed = 11;
-    for (const ControlCase& c : controlCases(kDisturbanceSeed)) {
+    for (ControlCase c : cases) {
+        if (c.kind == ControllerKind::rls) c = rlsAtOrder(c, rlsSweep.chosenOrder, c.key);
         CaseRuns runs = runCase(folder, c, paths, noiseSeed, results, failures);
         table += tableRow(c, runs);
         toneTable += toneRow(c, runs);
