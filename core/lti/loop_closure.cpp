@@ -56,13 +56,18 @@ StateSpace append(const std::vector<StateSpace>& blocks) {
     all.C = Eigen::MatrixXd::Zero(p, n);
     all.D = Eigen::MatrixXd::Zero(p, m);
     bool allInputsNamed = true, allOutputsNamed = true;
+    // Eigen forms a block's address even for an empty block; in a matrix without rows or columns
+    // (static blocks only: no states) that is an offset from a null pointer, undefined behaviour.
+    const auto place = [](Eigen::MatrixXd& into, Eigen::Index row, Eigen::Index column, const Eigen::MatrixXd& part) {
+        if (part.size() > 0) into.block(row, column, part.rows(), part.cols()) = part;
+    };
     Eigen::Index i = 0, j = 0, k = 0;  // offsets of states, inputs, outputs
     for (const auto& b : blocks) {
         const auto bn = b.states(), bm = b.inputCount(), bp = b.outputCount();
-        all.A.block(i, i, bn, bn) = b.A;
-        all.B.block(i, j, bn, bm) = b.B;
-        all.C.block(k, i, bp, bn) = b.C;
-        all.D.block(k, j, bp, bm) = b.D;
+        place(all.A, i, i, b.A);
+        place(all.B, i, j, b.B);
+        place(all.C, k, i, b.C);
+        place(all.D, k, j, b.D);
         i += bn;
         j += bm;
         k += bp;
@@ -91,9 +96,14 @@ StateSpace closeLoop(const StateSpace& open, const Eigen::MatrixXd& F, const Eig
     if (p > 0 && (!lu.isInvertible() || lu.rcond() < 1e-12))
         throw std::invalid_argument("algebraic loop through " + loopSignals(open, DF) +
                                     " is not well-posed: I - D*F is singular");
-    // y = E (C x + D G w) with E = (I - D F)^-1.
-    const Eigen::MatrixXd EC = lu.solve(open.C);
-    const Eigen::MatrixXd EDG = lu.solve(open.D * G);
+    // y = E (C x + D G w) with E = (I - D F)^-1. Eigen's solve of an empty right-hand side (no
+    // states, or no outer inputs) binds a reference to its null data, undefined behaviour.
+    const auto solve = [&](const Eigen::MatrixXd& rhs) -> Eigen::MatrixXd {
+        if (rhs.size() == 0) return Eigen::MatrixXd(p, rhs.cols());
+        return lu.solve(rhs);
+    };
+    const Eigen::MatrixXd EC = solve(open.C);
+    const Eigen::MatrixXd EDG = solve(open.D * G);
     StateSpace closed;
     closed.sampleTime = open.sampleTime;
     closed.A = open.A + open.B * F * EC;
