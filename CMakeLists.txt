@@ -14,6 +14,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# Unit variables are registered with designated initializers (VariableSpec); GCC 12 warns about
+# every member left to its default there.
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+# One include root: every project header is included by its path from here
+# ("core/lti/state_space.hpp", "fmi/unit.hpp", "master/stepping/co_simulation.hpp").
+include_directories(${PROJECT_SOURCE_DIR})
+# The plant structures the units pack and the studies load; overridable at configure time.
+set(AVCOSIM_PLANT_RESOURCE_DIR ${PROJECT_SOURCE_DIR}/fmu_plant/resources CACHE PATH
+    "folder of the shipped plant structure files (robust_study.urdf, adaptive_study.urdf)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AvcosimDependencies)
@@ -23,9 +32,8 @@ include(AddSubdirectories)
 
 enable_testing()
 
-# Each folder owns its CMakeLists.txt; order matters only for targets used by later folders.
+# The floors, each on the ones before it (tests and benchmarks check for the targets they need);
+# below this level every folder adds its subfolders with add_child_subdirectories().
 foreach(dir fmi core fmu_plant fmu_controllers master tests bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -100,9 +100,6 @@ function(add_fmu id)
 
   add_library(${id}_unit OBJECT ${F_SOURCES})
   target_link_libraries(${id}_unit PUBLIC avcosim_fmi_layer ${F_LIBRARIES})
-  # VariableSpec is meant to be written with designated initializers; GCC 12 warns about every
-  # member left to its default there.
-  target_compile_options(${id}_unit PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 
   avcosim_unit_module(${id} ${id} avcosim_fmi_export ${AVCOSIM_FMI_EXPORT_MAP}
                       ${CMAKE_BINARY_DIR}/fmu_binaries "${F_LIBRARIES}")

@@ -4,15 +4,15 @@
 // RLS forms (square-root and fast) at the orders of the adaptive study's sweep, 70, 140, 300 and
 // 500, alone and as the whole feedforward controller; path estimates of 900 taps as the study's
 // NLMS secondary-path estimate, coupling estimate of 800 taps. Figures are printed, not asserted.
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/fast_rls.hpp"
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive/tapped_delay_line.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/fast_rls.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
 
 #include <benchmark/benchmark.h>
 

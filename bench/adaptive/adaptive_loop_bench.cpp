@@ -2,11 +2,11 @@
 // ThreeCartPlant, DisturbanceSource and controller units run by the master (Gauss-Seidel, CSV
 // record included) for each controller of the study, the secondary and coupling estimates being
 // the plant model's true responses. Figures are printed, not asserted.
-#include "adaptive/fir_file.hpp"
-#include "adaptive/unit_support.hpp"
-#include "studies/adaptive/control_loops.hpp"
-#include "studies/common/control_cases.hpp"
-#include "studies/common/plant_paths.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "master/studies/adaptive/control_loops.hpp"
+#include "master/studies/common/control_cases.hpp"
+#include "master/studies/common/plant_paths.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -4,9 +4,9 @@
 // regressor covariance) at lambda = 1. Prints, per case, the largest gap between the two filters'
 // a priori errors relative to their rms, over the first and the last million samples: equal
 // figures mean no error growth. One iteration each; figures are printed, not asserted.
-#include "adaptive/fast_rls.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/fast_rls.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <benchmark/benchmark.h>
 

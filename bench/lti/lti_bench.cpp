@@ -1,7 +1,7 @@
 // Cost of the LtiController's per-step work (held-input map and output), of preparing the map,
 // and of a Riccati solution, for controller orders typical of the study (2 to 30 states).
-#include "lti/held_input_stepper.hpp"
-#include "lti/riccati.hpp"
+#include "core/lti/held_input_stepper.hpp"
+#include "core/lti/riccati.hpp"
 
 #include <benchmark/benchmark.h>
 

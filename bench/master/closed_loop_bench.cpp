@@ -3,11 +3,11 @@
 // CSV column) vs the same plant + controller computed directly, as the exact discretised
 // closed loop driven by the same coloured noise, in one loop. Printed, not asserted.
 // Needs the packed units (AVCOSIM_FMU_DIR or the build tree's fmus/).
-#include "stepping/run_requests.hpp"
-#include "studies/closed_loop/closed_loop_study.hpp"
+#include "master/stepping/run_requests.hpp"
+#include "master/studies/closed_loop/closed_loop_study.hpp"
 
-#include "lti/interconnect.hpp"
-#include "signal/coloured_noise.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/signal/coloured_noise.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Cost of one ThreeCartPlant doStep: exact ZOH map against CVODE, at the robust study's 0.01 s
 // and the adaptive study's 1/1600 s, on the unit class (no FMI call overhead).
-#include "three_cart_plant/three_cart_plant.hpp"
+#include "fmu_plant/three_cart_plant/three_cart_plant.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,16 +1,16 @@
 // Speed of the robust numerics on the nominal generalized plant of the robust study (11 states:
 // three carts, actuator, disturbance colouring and the three performance weights).
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/sum_block.hpp"
-#include "lti/transfer_function.hpp"
-#include "robust/dk_iteration.hpp"
-#include "robust/hinf_synthesis.hpp"
-#include "robust/model_reduction.hpp"
-#include "robust/mu_analysis.hpp"
-#include "robust/robust_margins.hpp"
-#include "robust/stability.hpp"
-#include "robust/uncertain_system.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/lti/transfer_function.hpp"
+#include "core/robust/dk_iteration.hpp"
+#include "core/robust/hinf_synthesis.hpp"
+#include "core/robust/model_reduction.hpp"
+#include "core/robust/mu_analysis.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust/stability.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 #include <benchmark/benchmark.h>
 

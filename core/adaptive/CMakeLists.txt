@@ -16,5 +16,4 @@ add_library(avcosim_adaptive STATIC
   fast_rls.cpp
   rls_feedforward.cpp
   misalignment.cpp)
-target_include_directories(avcosim_adaptive PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_adaptive PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -4,7 +4,7 @@
 // feedforward filter does not close an unintended loop through F.
 #pragma once
 
-#include "adaptive/path_contribution.hpp"
+#include "core/adaptive/path_contribution.hpp"
 
 #include <vector>
 

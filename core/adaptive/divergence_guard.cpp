@@ -1,4 +1,4 @@
-#include "adaptive/divergence_guard.hpp"
+#include "core/adaptive/divergence_guard.hpp"
 
 #include <cmath>
 #include <sstream>

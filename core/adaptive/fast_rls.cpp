@@ -1,6 +1,6 @@
-#include "adaptive/fast_rls.hpp"
+#include "core/adaptive/fast_rls.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <algorithm>
 #include <cmath>

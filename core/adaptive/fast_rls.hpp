@@ -43,9 +43,9 @@
 // 5e-9 of each other (4e-6 of their rms) over 2.6e5 samples.
 #pragma once
 
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <cstddef>
 #include <cstdint>

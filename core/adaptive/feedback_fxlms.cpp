@@ -1,4 +1,4 @@
-#include "adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
 
 namespace avcosim::adaptive {
 

@@ -4,8 +4,8 @@
 // Same sign convention as FxLms: e = d + S u.
 #pragma once
 
-#include "adaptive/fxlms.hpp"
-#include "adaptive/path_contribution.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/path_contribution.hpp"
 
 namespace avcosim::adaptive {
 

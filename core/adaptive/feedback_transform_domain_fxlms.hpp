@@ -3,7 +3,7 @@
 // FeedbackFxLms, fed to TransformDomainFxLms, whose modified error is then x_hat + W . X'.
 #pragma once
 
-#include "adaptive/transform_domain_fxlms.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
 
 namespace avcosim::adaptive {
 

@@ -1,4 +1,4 @@
-#include "adaptive/filtered_reference.hpp"
+#include "core/adaptive/filtered_reference.hpp"
 
 namespace avcosim::adaptive {
 

@@ -3,8 +3,8 @@
 // estimate, x'(n-k), along which the residual error changes when the weights change.
 #pragma once
 
-#include "adaptive/fir_filter.hpp"
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/fir_filter.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <cstddef>
 #include <span>

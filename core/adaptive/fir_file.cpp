@@ -1,4 +1,4 @@
-#include "adaptive/fir_file.hpp"
+#include "core/adaptive/fir_file.hpp"
 
 #include <nlohmann/json.hpp>
 

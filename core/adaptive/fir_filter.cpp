@@ -1,6 +1,6 @@
-#include "adaptive/fir_filter.hpp"
+#include "core/adaptive/fir_filter.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <cmath>
 #include <stdexcept>

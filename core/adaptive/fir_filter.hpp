@@ -1,7 +1,7 @@
 // Fixed FIR filter y(n) = sum_k h[k] x(n-k), with its own delay line.
 #pragma once
 
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <span>
 #include <vector>

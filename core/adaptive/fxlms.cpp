@@ -1,6 +1,6 @@
-#include "adaptive/fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <algorithm>
 #include <stdexcept>

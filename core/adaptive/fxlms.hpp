@@ -6,8 +6,8 @@
 // mu_n = mu (plain, as the study) or mu / (eps + ||x'||^2) when normalised.
 #pragma once
 
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/filtered_reference.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/filtered_reference.hpp"
 
 #include <cstddef>
 #include <span>

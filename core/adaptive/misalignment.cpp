@@ -1,4 +1,4 @@
-#include "adaptive/misalignment.hpp"
+#include "core/adaptive/misalignment.hpp"
 
 #include <algorithm>
 #include <cmath>

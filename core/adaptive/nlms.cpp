@@ -1,6 +1,6 @@
-#include "adaptive/nlms.hpp"
+#include "core/adaptive/nlms.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <algorithm>
 #include <stdexcept>

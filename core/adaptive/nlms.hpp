@@ -3,8 +3,8 @@
 // on the input power and a silent input does not divide by zero.
 #pragma once
 
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <cstddef>
 #include <span>

@@ -1,7 +1,7 @@
-#include "adaptive/path_contribution.hpp"
+#include "core/adaptive/path_contribution.hpp"
 
-#include "adaptive/fir_filter.hpp"
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/fir_filter.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <algorithm>
 

@@ -6,7 +6,7 @@
 // it is zero anyway, and in an identified estimate it is noise.
 #pragma once
 
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <span>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "adaptive/rls.hpp"
+#include "core/adaptive/rls.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <cmath>
 #include <stdexcept>

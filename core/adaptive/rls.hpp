@@ -7,7 +7,7 @@
 // loses both to rounding over long runs, worst with lambda = 1 where P shrinks like 1/n.
 #pragma once
 
-#include "adaptive/divergence_guard.hpp"
+#include "core/adaptive/divergence_guard.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,6 +1,6 @@
-#include "adaptive/rls_feedforward.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 namespace avcosim::adaptive {
 

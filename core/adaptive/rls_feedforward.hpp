@@ -14,12 +14,12 @@
 // (O(N)); the filtered regressor x' is a delay line of one signal, the structure the fast form needs.
 #pragma once
 
-#include "adaptive/coupling_compensator.hpp"
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/fast_rls.hpp"
-#include "adaptive/filtered_reference.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/rls.hpp"
+#include "core/adaptive/coupling_compensator.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/fast_rls.hpp"
+#include "core/adaptive/filtered_reference.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/rls.hpp"
 
 #include <optional>
 #include <variant>

@@ -1,4 +1,4 @@
-#include "adaptive/sliding_dft.hpp"
+#include "core/adaptive/sliding_dft.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 // then X_{L/2} when L is even. A filter on these features spans the same space as an L-tap FIR.
 #pragma once
 
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <cstddef>
 #include <span>

@@ -1,4 +1,4 @@
-#include "adaptive/tapped_delay_line.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-#include "adaptive/transform_domain_fxlms.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
 
-#include "adaptive/vector_ops.hpp"
+#include "core/adaptive/vector_ops.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,11 +15,11 @@
 // fast filter closes the coupling loop u -> reference sensor -> u and can drive it unstable.
 #pragma once
 
-#include "adaptive/coupling_compensator.hpp"
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/fir_filter.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/sliding_dft.hpp"
+#include "core/adaptive/coupling_compensator.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/fir_filter.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/sliding_dft.hpp"
 
 #include <cstddef>
 #include <optional>

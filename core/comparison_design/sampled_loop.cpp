@@ -1,6 +1,6 @@
-#include "comparison_design/sampled_loop.hpp"
+#include "core/comparison_design/sampled_loop.hpp"
 
-#include "lti/interconnect.hpp"
+#include "core/lti/interconnect.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <stdexcept>

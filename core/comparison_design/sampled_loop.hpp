@@ -5,7 +5,7 @@
 // The continuous closed loop being stable says nothing about this one; its spectral radius does.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 #include <vector>

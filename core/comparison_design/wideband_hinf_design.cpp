@@ -1,9 +1,9 @@
-#include "comparison_design/wideband_hinf_design.hpp"
+#include "core/comparison_design/wideband_hinf_design.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/sum_block.hpp"
-#include "lti/transfer_function.hpp"
-#include "model/linear_models.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/lti/transfer_function.hpp"
+#include "core/plant/linear_models.hpp"
 
 #include <chrono>
 #include <numbers>

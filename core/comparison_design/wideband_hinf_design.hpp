@@ -13,9 +13,9 @@
 // sampled loop's lag then destabilises.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
-#include "robust/hinf_synthesis.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust/hinf_synthesis.hpp"
 
 namespace avcosim::comparison_design {
 

@@ -1,4 +1,4 @@
-#include "frequency_response.hpp"
+#include "core/lti/frequency_response.hpp"
 
 #include <cmath>
 #include <complex>

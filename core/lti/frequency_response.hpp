@@ -1,7 +1,7 @@
 // Frequency response and its largest singular value.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <vector>
 

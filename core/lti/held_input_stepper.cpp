@@ -1,4 +1,4 @@
-#include "held_input_stepper.hpp"
+#include "core/lti/held_input_stepper.hpp"
 
 #include <cmath>
 #include <stdexcept>

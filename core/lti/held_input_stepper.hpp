@@ -2,7 +2,7 @@
 // the exact map x(t + h) = Phi x(t) + Gamma u(t), computed once per step size.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::lti {
 

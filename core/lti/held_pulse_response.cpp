@@ -1,4 +1,4 @@
-#include "lti/held_pulse_response.hpp"
+#include "core/lti/held_pulse_response.hpp"
 
 #include <stdexcept>
 

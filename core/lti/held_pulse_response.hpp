@@ -2,7 +2,7 @@
 // held over the first sample, the output read at the end of each sample.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <cstddef>
 #include <vector>

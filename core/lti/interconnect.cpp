@@ -1,6 +1,6 @@
-#include "interconnect.hpp"
+#include "core/lti/interconnect.hpp"
 
-#include "loop_closure.hpp"
+#include "core/lti/loop_closure.hpp"
 
 #include <map>
 #include <stdexcept>

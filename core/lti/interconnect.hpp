@@ -2,7 +2,7 @@
 // feedback, lower LFT), so that a generalized plant reads as named blocks joined by signals.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "loop_closure.hpp"
+#include "core/lti/loop_closure.hpp"
 
 #include <stdexcept>
 

@@ -2,7 +2,7 @@
 // static feedback around an open system.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::lti {
 

@@ -1,8 +1,8 @@
-#include "lqg.hpp"
+#include "core/lti/lqg.hpp"
 
-#include "interconnect.hpp"
-#include "riccati.hpp"
-#include "stability.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/riccati.hpp"
+#include "core/lti/stability.hpp"
 
 #include <stdexcept>
 

@@ -1,7 +1,7 @@
 // Linear-quadratic-Gaussian design: state feedback, Kalman filter and their combination.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 #include <vector>

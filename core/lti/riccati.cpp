@@ -1,4 +1,4 @@
-#include "riccati.hpp"
+#include "core/lti/riccati.hpp"
 
 #include <cmath>
 #include <stdexcept>

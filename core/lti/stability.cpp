@@ -1,4 +1,4 @@
-#include "stability.hpp"
+#include "core/lti/stability.hpp"
 
 #include <stdexcept>
 

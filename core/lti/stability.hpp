@@ -1,7 +1,7 @@
 // Poles and stability of a state-space system.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::lti {
 

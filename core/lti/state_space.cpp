@@ -1,4 +1,4 @@
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>

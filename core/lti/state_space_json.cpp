@@ -1,4 +1,4 @@
-#include "state_space_json.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -10,7 +10,7 @@
 // in seconds) are optional; A, B, C and D are required. Every entry must be a finite number.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

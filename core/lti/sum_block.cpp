@@ -1,4 +1,4 @@
-#include "sum_block.hpp"
+#include "core/lti/sum_block.hpp"
 
 #include <algorithm>
 #include <cctype>

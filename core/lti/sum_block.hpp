@@ -1,7 +1,7 @@
 // Summing junctions written as equations of signal names, like MATLAB's sumblk.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "transfer_function.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // SISO rational transfer functions as state space.
 #pragma once
 
-#include "state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 #include <vector>

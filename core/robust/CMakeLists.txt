@@ -25,5 +25,4 @@ add_library(avcosim_robust STATIC
   dk_iteration.cpp
   model_reduction.cpp
 )
-target_include_directories(avcosim_robust PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot avcosim_dsdp Threads::Threads)

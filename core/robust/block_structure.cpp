@@ -1,6 +1,6 @@
-#include "block_structure.hpp"
+#include "core/robust/block_structure.hpp"
 
-#include "frequency_response.hpp"
+#include "core/robust/frequency_response.hpp"
 
 #include <algorithm>
 #include <stdexcept>

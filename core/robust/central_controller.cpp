@@ -1,7 +1,7 @@
-#include "central_controller.hpp"
+#include "core/robust/central_controller.hpp"
 
-#include "slicot.hpp"
-#include "stability.hpp"
+#include "core/robust/slicot.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // (Glover-Doyle formulas, SLICOT SB10FD).
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 

@@ -1,9 +1,9 @@
-#include "dg_scaling_fit.hpp"
+#include "core/robust/dg_scaling_fit.hpp"
 
-#include "frequency_response.hpp"
-#include "lti/frequency_response.hpp"
-#include "parallel_for.hpp"
-#include "soft_max_minimizer.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/soft_max_minimizer.hpp"
 
 #include <algorithm>
 #include <array>

@@ -10,7 +10,7 @@
 // realises exactly through Phi = h - h~ (Phi(j w) = j g(w); see g_scaling_transform.hpp).
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <vector>
 

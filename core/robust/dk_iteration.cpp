@@ -1,16 +1,16 @@
-#include "dk_iteration.hpp"
+#include "core/robust/dk_iteration.hpp"
 
-#include "frequency_response.hpp"
-#include "dg_scaling_fit.hpp"
-#include "full_d_scaling_fit.hpp"
-#include "g_scaling_transform.hpp"
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/loop_closure.hpp"
-#include "magnitude_fit.hpp"
-#include "parallel_for.hpp"
-#include "robust_margins.hpp"
-#include "stability.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/dg_scaling_fit.hpp"
+#include "core/robust/full_d_scaling_fit.hpp"
+#include "core/robust/g_scaling_transform.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/loop_closure.hpp"
+#include "core/robust/magnitude_fit.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -5,8 +5,8 @@
 // D-G-K towards mixed mu, and a mu-K weighting of the complex D-K step towards mixed mu.
 #pragma once
 
-#include "hinf_synthesis.hpp"
-#include "uncertain_system.hpp"
+#include "core/robust/hinf_synthesis.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "frequency_response.hpp"
+#include "core/robust/frequency_response.hpp"
 
-#include "stability.hpp"
+#include "core/robust/stability.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 // O(n^2) per input instead of a full O(n^3) factorisation.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <complex>
 

@@ -1,8 +1,8 @@
-#include "full_d_scaling_fit.hpp"
+#include "core/robust/full_d_scaling_fit.hpp"
 
-#include "parallel_for.hpp"
-#include "soft_max_minimizer.hpp"
-#include "stability.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/soft_max_minimizer.hpp"
+#include "core/robust/stability.hpp"
 
 #include <array>
 #include <cmath>

@@ -9,7 +9,7 @@
 // construction, stable, and kept minimum phase so that T_b^-1 can scale a plant too.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <utility>
 #include <vector>

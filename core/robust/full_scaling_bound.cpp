@@ -1,4 +1,4 @@
-#include "full_scaling_bound.hpp"
+#include "core/robust/full_scaling_bound.hpp"
 
 extern "C" {
 #include <dsdp/dsdp5.h>

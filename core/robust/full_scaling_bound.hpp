@@ -10,7 +10,7 @@
 // is certified here: the D and G the solver returns are checked by an eigenvalue decomposition.
 #pragma once
 
-#include "block_structure.hpp"
+#include "core/robust/block_structure.hpp"
 
 namespace avcosim::robust {
 

@@ -1,7 +1,7 @@
-#include "g_scaling_transform.hpp"
+#include "core/robust/g_scaling_transform.hpp"
 
-#include "lti/riccati.hpp"
-#include "stability.hpp"
+#include "core/lti/riccati.hpp"
+#include "core/robust/stability.hpp"
 
 #include <stdexcept>
 

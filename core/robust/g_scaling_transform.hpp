@@ -5,7 +5,7 @@
 // linear fractional map of n that closes around the plant's channel as a stable two-port.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust {
 

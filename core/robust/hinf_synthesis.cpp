@@ -1,10 +1,10 @@
-#include "hinf_synthesis.hpp"
+#include "core/robust/hinf_synthesis.hpp"
 
-#include "central_controller.hpp"
-#include "lti/interconnect.hpp"
-#include "peak_gain.hpp"
-#include "stability.hpp"
-#include "state_balancing.hpp"
+#include "core/robust/central_controller.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/robust/stability.hpp"
+#include "core/robust/state_balancing.hpp"
 
 #include <cmath>
 #include <limits>

@@ -3,7 +3,7 @@
 // independently (stable, and its norm by AB13DD and by a frequency sweep within gamma).
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 

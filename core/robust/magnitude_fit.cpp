@@ -1,7 +1,7 @@
-#include "magnitude_fit.hpp"
+#include "core/robust/magnitude_fit.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // biproper SISO system, so that both it and its inverse can scale a plant.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <vector>
 

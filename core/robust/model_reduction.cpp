@@ -1,7 +1,7 @@
-#include "model_reduction.hpp"
+#include "core/robust/model_reduction.hpp"
 
-#include "lti/stability.hpp"
-#include "slicot.hpp"
+#include "core/lti/stability.hpp"
+#include "core/robust/slicot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // the stable part is reduced and the unstable part kept as it is).
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust {
 

@@ -1,10 +1,10 @@
-#include "mu_analysis.hpp"
+#include "core/robust/mu_analysis.hpp"
 
-#include "frequency_response.hpp"
-#include "mu_lower_bound.hpp"
-#include "mu_upper_bound.hpp"
-#include "parallel_for.hpp"
-#include "stability.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/mu_lower_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/stability.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // grid, with the robust stability margin it implies.
 #pragma once
 
-#include "block_structure.hpp"
-#include "lti/state_space.hpp"
+#include "core/robust/block_structure.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <limits>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "mu_lower_bound.hpp"
+#include "core/robust/mu_lower_bound.hpp"
 
-#include "frequency_response.hpp"
+#include "core/robust/frequency_response.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // perturbation Delta with det(I - M Delta) = 0, so that mu >= 1 / size(Delta).
 #pragma once
 
-#include "block_structure.hpp"
+#include "core/robust/block_structure.hpp"
 
 namespace avcosim::robust {
 

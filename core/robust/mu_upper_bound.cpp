@@ -1,6 +1,6 @@
-#include "mu_upper_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
 
-#include "slicot.hpp"
+#include "core/robust/slicot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // D-G scaling bound of Fan, Tits and Doyle).
 #pragma once
 
-#include "block_structure.hpp"
+#include "core/robust/block_structure.hpp"
 
 namespace avcosim::robust {
 

@@ -1,8 +1,8 @@
-#include "peak_gain.hpp"
+#include "core/robust/peak_gain.hpp"
 
-#include "frequency_response.hpp"
-#include "slicot.hpp"
-#include "stability.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/slicot.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // and a dense frequency sweep with local refinement, so that each can check the other.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust {
 

@@ -1,7 +1,7 @@
-#include "perturbation_realization.hpp"
+#include "core/robust/perturbation_realization.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/loop_closure.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/loop_closure.hpp"
 
 #include <cmath>
 #include <numbers>

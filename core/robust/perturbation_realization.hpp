@@ -2,7 +2,7 @@
 // members of the uncertainty set: real parameter values and stable dynamic blocks.
 #pragma once
 
-#include "uncertain_system.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 namespace avcosim::robust {
 

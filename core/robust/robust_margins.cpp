@@ -1,7 +1,7 @@
-#include "robust_margins.hpp"
+#include "core/robust/robust_margins.hpp"
 
-#include "frequency_response.hpp"
-#include "full_scaling_bound.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/full_scaling_bound.hpp"
 
 #include <algorithm>
 #include <numeric>

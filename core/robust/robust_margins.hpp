@@ -2,8 +2,8 @@
 // frequency grid (margins are 1 / peak mu: the uncertainty may grow by that factor).
 #pragma once
 
-#include "mu_analysis.hpp"
-#include "uncertain_system.hpp"
+#include "core/robust/mu_analysis.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 #include <vector>
 

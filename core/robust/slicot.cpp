@@ -1,4 +1,4 @@
-#include "slicot.hpp"
+#include "core/robust/slicot.hpp"
 
 namespace avcosim::robust::slicot {
 

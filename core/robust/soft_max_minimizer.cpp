@@ -1,4 +1,4 @@
-#include "soft_max_minimizer.hpp"
+#include "core/robust/soft_max_minimizer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "stability.hpp"
+#include "core/robust/stability.hpp"
 
 #include <limits>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // requirement they share; lti::isStable is the yes/no test.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust {
 

@@ -1,6 +1,6 @@
-#include "state_balancing.hpp"
+#include "core/robust/state_balancing.hpp"
 
-#include "slicot.hpp"
+#include "core/robust/slicot.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -4,7 +4,7 @@
 // coefficients from 1e-6 to 1e8) need it to succeed where a controller provably exists.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust {
 

@@ -1,8 +1,8 @@
-#include "uncertain_system.hpp"
+#include "core/robust/uncertain_system.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/loop_closure.hpp"
-#include "stability.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/loop_closure.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <cmath>

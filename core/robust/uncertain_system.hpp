@@ -4,8 +4,8 @@
 // Fu(M, Delta) = M22 + M21 Delta (I - M11 Delta)^-1 M12.
 #pragma once
 
-#include "block_structure.hpp"
-#include "lti/state_space.hpp"
+#include "core/robust/block_structure.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <functional>
 #include <map>

@@ -1,12 +1,12 @@
-#include "worst_case.hpp"
+#include "core/robust/worst_case.hpp"
 
-#include "frequency_response.hpp"
-#include "mu_lower_bound.hpp"
-#include "mu_upper_bound.hpp"
-#include "parallel_for.hpp"
-#include "perturbation_realization.hpp"
-#include "robust_margins.hpp"
-#include "stability.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/mu_lower_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/perturbation_realization.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Delta of size <= 1), with the perturbation that attains it realised and checked.
 #pragma once
 
-#include "uncertain_system.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 #include <limits>
 #include <vector>

@@ -15,5 +15,4 @@ add_library(avcosim_robust_problem STATIC
   order_reduction.cpp
   robust_designs.cpp
   design_record.cpp)
-target_include_directories(avcosim_robust_problem PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(avcosim_robust_problem PUBLIC avcosim_lti avcosim_robust avcosim_plant_model)

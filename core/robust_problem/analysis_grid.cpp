@@ -1,7 +1,7 @@
-#include "robust_problem/analysis_grid.hpp"
+#include "core/robust_problem/analysis_grid.hpp"
 
-#include "lti/frequency_response.hpp"
-#include "lti/stability.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/stability.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The frequency grid of the study's mu analyses and syntheses.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
-#include "robust_problem/cart_model.hpp"
+#include "core/robust_problem/cart_model.hpp"
 
-#include "model/linear_models.hpp"
+#include "core/plant/linear_models.hpp"
 
 #include <algorithm>
 #include <stdexcept>

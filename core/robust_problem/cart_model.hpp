@@ -5,8 +5,8 @@
 // the physical model, so a co-simulation also exercises that model error.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -1,6 +1,6 @@
-#include "robust_problem/design_record.hpp"
+#include "core/robust_problem/design_record.hpp"
 
-#include "lti/state_space_json.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <nlohmann/json.hpp>
 

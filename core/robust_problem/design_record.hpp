@@ -5,7 +5,7 @@
 // analyses exactly the controllers the units run, without designing them a second time.
 #pragma once
 
-#include "robust_problem/robust_designs.hpp"
+#include "core/robust_problem/robust_designs.hpp"
 
 #include <filesystem>
 

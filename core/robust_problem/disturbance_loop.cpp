@@ -1,10 +1,10 @@
-#include "robust_problem/disturbance_loop.hpp"
+#include "core/robust_problem/disturbance_loop.hpp"
 
-#include "model/linear_models.hpp"
+#include "core/plant/linear_models.hpp"
 
-#include "lti/interconnect.hpp"
-#include "robust_problem/cart_model.hpp"
-#include "robust_problem/study_weights.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/robust_problem/cart_model.hpp"
+#include "core/robust_problem/study_weights.hpp"
 
 namespace avcosim::robust_problem {
 

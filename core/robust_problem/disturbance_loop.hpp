@@ -3,9 +3,9 @@
 // left open; outputs xm2, am2, am3, fs.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
-#include "robust_problem/cart_model.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust_problem/cart_model.hpp"
 
 #include <optional>
 

@@ -1,6 +1,6 @@
-#include "robust_problem/first_order_weight.hpp"
+#include "core/robust_problem/first_order_weight.hpp"
 
-#include "lti/transfer_function.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <cmath>
 #include <stdexcept>

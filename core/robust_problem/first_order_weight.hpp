@@ -1,7 +1,7 @@
 // First-order uncertainty weight from three magnitudes, as MATLAB's makeweight(dc, [w, 1], hf).
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <string>
 

@@ -1,9 +1,9 @@
-#include "robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/sum_block.hpp"
-#include "robust_problem/cart_model.hpp"
-#include "robust_problem/study_weights.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/robust_problem/cart_model.hpp"
+#include "core/robust_problem/study_weights.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -3,9 +3,9 @@
 // m1 = am2 + 0.001 noise1, m2 = am3 + 0.05 noise2].
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
-#include "robust_problem/cart_model.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust_problem/cart_model.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "robust_problem/hinf_design.hpp"
+#include "core/robust_problem/hinf_design.hpp"
 
-#include "robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
 #include <chrono>
 #include <stdexcept>

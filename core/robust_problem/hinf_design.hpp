@@ -3,8 +3,8 @@
 // signals so that it reads am2, am3 and drives u.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "robust/hinf_synthesis.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/robust/hinf_synthesis.hpp"
 
 namespace avcosim::robust_problem {
 

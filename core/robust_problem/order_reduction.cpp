@@ -1,9 +1,9 @@
-#include "robust_problem/order_reduction.hpp"
+#include "core/robust_problem/order_reduction.hpp"
 
-#include "lti/stability.hpp"
-#include "robust/model_reduction.hpp"
-#include "robust/robust_margins.hpp"
-#include "robust_problem/generalized_plant.hpp"
+#include "core/lti/stability.hpp"
+#include "core/robust/model_reduction.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
 #include <algorithm>
 #include <limits>

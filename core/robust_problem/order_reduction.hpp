@@ -3,7 +3,7 @@
 // by the bound with full scalings on the repeated real parameters.
 #pragma once
 
-#include "robust/uncertain_system.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 #include <limits>
 #include <optional>

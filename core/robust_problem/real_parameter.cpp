@@ -1,4 +1,4 @@
-#include "robust_problem/real_parameter.hpp"
+#include "core/robust_problem/real_parameter.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -2,7 +2,7 @@
 // structure the value goes.
 #pragma once
 
-#include "model/structure.hpp"
+#include "core/plant/structure.hpp"
 
 #include <functional>
 #include <string>

@@ -1,7 +1,7 @@
-#include "robust_problem/robust_designs.hpp"
+#include "core/robust_problem/robust_designs.hpp"
 
-#include "robust/model_reduction.hpp"
-#include "robust_problem/generalized_plant.hpp"
+#include "core/robust/model_reduction.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -7,10 +7,10 @@
 //   truncation of the mixed one.
 #pragma once
 
-#include "robust_problem/order_reduction.hpp"
-#include "robust/dk_iteration.hpp"
-#include "robust_problem/cart_model.hpp"
-#include "robust_problem/hinf_design.hpp"
+#include "core/robust_problem/order_reduction.hpp"
+#include "core/robust/dk_iteration.hpp"
+#include "core/robust_problem/cart_model.hpp"
+#include "core/robust_problem/hinf_design.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "robust_problem/sampled_stability.hpp"
+#include "core/robust_problem/sampled_stability.hpp"
 
-#include "robust/stability.hpp"
+#include "core/robust/stability.hpp"
 
 #include <algorithm>
 #include <limits>

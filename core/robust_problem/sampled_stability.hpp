@@ -2,7 +2,7 @@
 // loop, each judged by the eigenvalues of its A matrix.
 #pragma once
 
-#include "robust/uncertain_system.hpp"
+#include "core/robust/uncertain_system.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -1,7 +1,7 @@
-#include "robust_problem/study_weights.hpp"
+#include "core/robust_problem/study_weights.hpp"
 
-#include "lti/transfer_function.hpp"
-#include "robust_problem/first_order_weight.hpp"
+#include "core/lti/transfer_function.hpp"
+#include "core/robust_problem/first_order_weight.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -2,7 +2,7 @@
 // names Annex A gives it, so that the generalized plant is assembled by name like the MATLAB program.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 namespace avcosim::robust_problem {
 

@@ -1,6 +1,6 @@
-#include "robust_problem/uncertain_plant.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
 
-#include "robust_problem/study_weights.hpp"
+#include "core/robust_problem/study_weights.hpp"
 
 #include <stdexcept>
 

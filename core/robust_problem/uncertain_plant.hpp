@@ -4,10 +4,10 @@
 // Wunmod on the force) and unc (|unc| <= 0.35, through Wunc on the actuator), as 1x1 complex blocks.
 #pragma once
 
-#include "model/structure.hpp"
-#include "robust/uncertain_system.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/real_parameter.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust/uncertain_system.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/real_parameter.hpp"
 
 #include <vector>
 

@@ -13,6 +13,5 @@ add_library(avcosim_signal STATIC
   number_list.cpp
   metrics.cpp
   welch_psd.cpp)
-target_include_directories(avcosim_signal PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(avcosim_signal PRIVATE ${FFTW3_INCLUDE_DIR})
 target_link_libraries(avcosim_signal PRIVATE ${FFTW3_LIB})

@@ -1,4 +1,4 @@
-#include "signal/coloured_noise.hpp"
+#include "core/signal/coloured_noise.hpp"
 
 #include <cmath>
 #include <iterator>

@@ -9,7 +9,7 @@
 // its stationary variance tends to S gain^2 / (2 pole) as pole * h -> 0.
 #pragma once
 
-#include "signal/gaussian_noise.hpp"
+#include "core/signal/gaussian_noise.hpp"
 
 #include <cstdint>
 #include <string>

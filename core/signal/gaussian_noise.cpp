@@ -1,4 +1,4 @@
-#include "signal/gaussian_noise.hpp"
+#include "core/signal/gaussian_noise.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "signal/multisine.hpp"
+#include "core/signal/multisine.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "signal/number_list.hpp"
+#include "core/signal/number_list.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "signal/welch_psd.hpp"
+#include "core/signal/welch_psd.hpp"
 
 #include <fftw3.h>
 

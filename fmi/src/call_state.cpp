@@ -1,4 +1,4 @@
-#include "avcosim/fmi/call_state.hpp"
+#include "fmi/call_state.hpp"
 
 namespace avcosim::fmi {
 

@@ -1,11 +1,11 @@
-#include "component.hpp"
+#include "fmi/src/component.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "avcosim/fmi/variable_rules.hpp"
-#include "log_message.hpp"
+#include "fmi/variable_rules.hpp"
+#include "fmi/src/log_message.hpp"
 
 namespace avcosim::fmi {
 

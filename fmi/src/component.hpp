@@ -26,9 +26,9 @@
 #include <unordered_set>
 #include <vector>
 
-#include "avcosim/fmi/call_state.hpp"
-#include "avcosim/fmi/unit.hpp"
-#include "log_message.hpp"
+#include "fmi/call_state.hpp"
+#include "fmi/unit.hpp"
+#include "fmi/src/log_message.hpp"
 
 namespace avcosim::fmi {
 

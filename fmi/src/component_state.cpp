@@ -9,8 +9,8 @@
 #include <cstring>
 #include <variant>
 
-#include "component.hpp"
-#include "guarded_call.hpp"
+#include "fmi/src/component.hpp"
+#include "fmi/src/guarded_call.hpp"
 
 namespace avcosim::fmi {
 

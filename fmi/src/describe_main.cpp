@@ -6,8 +6,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "avcosim/fmi/model_description.hpp"
-#include "avcosim/fmi/variable_rules.hpp"
+#include "fmi/model_description.hpp"
+#include "fmi/variable_rules.hpp"
 
 namespace {
 

@@ -2,17 +2,17 @@
 // state, runs the Component method, and maps every exception to a status with a log message:
 // nothing thrown by a unit crosses the C boundary.
 #define AVCOSIM_FMI2_EXPORT
-#include "avcosim/fmi/fmi2_abi.h"
+#include "fmi/fmi2_abi.h"
 
 #include <cstring>
 #include <new>
 #include <string>
 #include <type_traits>
 
-#include "avcosim/fmi/resource_uri.hpp"
-#include "component.hpp"
-#include "guarded_call.hpp"
-#include "log_message.hpp"
+#include "fmi/resource_uri.hpp"
+#include "fmi/src/component.hpp"
+#include "fmi/src/guarded_call.hpp"
+#include "fmi/src/log_message.hpp"
 
 using namespace avcosim::fmi;
 

@@ -5,7 +5,7 @@
 // points. Functions of interface types or capabilities this FMU does not offer are exported too,
 // so that an importer resolving every symbol finds them, and refuse with fmi3Error saying why.
 #define AVCOSIM_FMI3_EXPORT
-#include "avcosim/fmi/fmi3_abi.h"
+#include "fmi/fmi3_abi.h"
 
 #include <algorithm>
 #include <cctype>
@@ -14,10 +14,10 @@
 #include <string>
 #include <type_traits>
 
-#include "avcosim/fmi/resource_uri.hpp"
-#include "component.hpp"
-#include "guarded_call.hpp"
-#include "log_message.hpp"
+#include "fmi/resource_uri.hpp"
+#include "fmi/src/component.hpp"
+#include "fmi/src/guarded_call.hpp"
+#include "fmi/src/log_message.hpp"
 
 using namespace avcosim::fmi;
 

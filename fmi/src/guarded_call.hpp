@@ -6,7 +6,7 @@
 #include <new>
 #include <string>
 
-#include "component.hpp"
+#include "fmi/src/component.hpp"
 
 namespace avcosim::fmi {
 

@@ -1,4 +1,4 @@
-#include "log_message.hpp"
+#include "fmi/src/log_message.hpp"
 
 namespace avcosim::fmi {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "avcosim/fmi/fmi2_abi.h"
-#include "avcosim/fmi/fmi3_abi.h"
+#include "fmi/fmi2_abi.h"
+#include "fmi/fmi3_abi.h"
 
 namespace avcosim::fmi {
 

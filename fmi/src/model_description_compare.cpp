@@ -2,7 +2,7 @@
 #include <map>
 #include <tinyxml2.h>
 
-#include "avcosim/fmi/model_description.hpp"
+#include "fmi/model_description.hpp"
 
 namespace avcosim::fmi {
 

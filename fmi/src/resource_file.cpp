@@ -2,8 +2,8 @@
 // a parameter names.
 #include <stdexcept>
 
-#include "avcosim/fmi/resource_uri.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/resource_uri.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi {
 

@@ -1,4 +1,4 @@
-#include "avcosim/fmi/resource_uri.hpp"
+#include "fmi/resource_uri.hpp"
 
 #include <stdexcept>
 

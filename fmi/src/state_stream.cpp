@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi {
 

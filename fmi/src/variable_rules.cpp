@@ -1,4 +1,4 @@
-#include "avcosim/fmi/variable_rules.hpp"
+#include "fmi/variable_rules.hpp"
 
 #include <algorithm>
 #include <set>

@@ -6,15 +6,11 @@ add_library(avcosim_adaptive_unit_common STATIC
   path_parameter.cpp
   shipped_path_estimates.cpp
   filter_state.cpp)
-target_include_directories(avcosim_adaptive_unit_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avcosim_adaptive_unit_common PUBLIC avcosim_adaptive avcosim_fmi_layer)
-target_compile_options(avcosim_adaptive_unit_common PRIVATE
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 
 # The default path estimates: the adaptive-study plant's paths identified by NLMS at build time,
 # packed into the controller units' resources/ (shipped_path_estimates.hpp names them).
 add_library(avcosim_path_identification STATIC sampled_path_identification.cpp)
-target_include_directories(avcosim_path_identification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avcosim_path_identification PUBLIC avcosim_lti PRIVATE avcosim_adaptive avcosim_signal)
 
 add_executable(avcosim-path-estimates path_estimate_tool.cpp)
@@ -25,7 +21,7 @@ set(estimate_dir ${CMAKE_CURRENT_BINARY_DIR}/path_estimates)
 set(AVCOSIM_SECONDARY_PATH_800 ${estimate_dir}/secondary_path_800.json CACHE INTERNAL "shipped path estimate")
 set(AVCOSIM_SECONDARY_PATH_1600 ${estimate_dir}/secondary_path_1600.json CACHE INTERNAL "shipped path estimate")
 set(AVCOSIM_COUPLING_PATH_1600 ${estimate_dir}/coupling_path_1600.json CACHE INTERNAL "shipped path estimate")
-set(structure ${PROJECT_SOURCE_DIR}/fmu_plant/resources/adaptive_study.urdf)
+set(structure ${AVCOSIM_PLANT_RESOURCE_DIR}/adaptive_study.urdf)
 add_custom_command(
   OUTPUT ${AVCOSIM_SECONDARY_PATH_800} ${AVCOSIM_SECONDARY_PATH_1600} ${AVCOSIM_COUPLING_PATH_1600}
   COMMAND avcosim-path-estimates --structure ${structure} --output-dir ${estimate_dir}

@@ -1,4 +1,4 @@
-#include "adaptive_common/filter_state.hpp"
+#include "fmu_controllers/adaptive_common/filter_state.hpp"
 
 #include <algorithm>
 #include <sstream>

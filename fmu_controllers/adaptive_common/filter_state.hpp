@@ -7,13 +7,13 @@
 // damaged bytes).
 #pragma once
 
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "fmi/unit.hpp"
 
 #include <optional>
 #include <random>

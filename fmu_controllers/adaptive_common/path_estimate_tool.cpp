@@ -2,15 +2,15 @@
 // Annex B settings, shipped_path_estimates.hpp) and writes each as an FIR file (sample rate 1600 Hz)
 // in the output folder. Run at build time to give the adaptive controller units their default
 // path estimates; FMI-free.
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/study_sample_rate.hpp"
-#include "adaptive_common/sampled_path_identification.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
-#include "lti/held_pulse_response.hpp"
-#include "lti/interconnect.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "fmu_controllers/adaptive_common/sampled_path_identification.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
+#include "core/lti/held_pulse_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,7 +1,7 @@
-#include "adaptive_common/path_parameter.hpp"
+#include "fmu_controllers/adaptive_common/path_parameter.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/study_sample_rate.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
 
 namespace avcosim::controllers {
 

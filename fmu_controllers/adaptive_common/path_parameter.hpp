@@ -2,7 +2,7 @@
 // trueResponseFile): where a name points to, and the path estimate it names.
 #pragma once
 
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/unit.hpp"
 
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
-#include "adaptive_common/sampled_path_identification.hpp"
+#include "fmu_controllers/adaptive_common/sampled_path_identification.hpp"
 
-#include "adaptive/nlms.hpp"
-#include "adaptive/study_sample_rate.hpp"
-#include "signal/gaussian_noise.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "core/signal/gaussian_noise.hpp"
 
 #include <stdexcept>
 

@@ -4,7 +4,7 @@
 // runs it to make the path estimates the adaptive controller units ship.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <cstddef>
 #include <cstdint>

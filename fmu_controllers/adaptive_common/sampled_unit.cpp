@@ -1,8 +1,8 @@
-#include "adaptive_common/sampled_unit.hpp"
+#include "fmu_controllers/adaptive_common/sampled_unit.hpp"
 
-#include "adaptive/study_sample_rate.hpp"
-#include "adaptive_common/path_parameter.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "fmu_controllers/adaptive_common/path_parameter.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
 
 #include <cmath>
 #include <sstream>

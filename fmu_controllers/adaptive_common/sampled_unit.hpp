@@ -3,12 +3,12 @@
 // UnitError carrying the filter's message, so that no NaN or runaway value leaves the unit.
 #pragma once
 
-#include "adaptive/divergence_guard.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "adaptive_common/path_parameter.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "fmu_controllers/adaptive_common/path_parameter.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
+#include "fmi/unit.hpp"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "adaptive_common/shipped_path_estimates.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
 
 #include <string_view>
 

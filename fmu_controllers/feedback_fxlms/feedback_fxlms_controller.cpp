@@ -3,11 +3,11 @@
 // already sent (secondary-path estimate from an FIR file). Open loop (u = 0) until enableTime.
 // With transformDomain the filter is FeedbackTransformDomainFxLms, which takes the residual in
 // while open so that it starts with full transform windows.
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive_common/filter_state.hpp"
-#include "adaptive_common/sampled_unit.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "fmu_controllers/adaptive_common/filter_state.hpp"
+#include "fmu_controllers/adaptive_common/sampled_unit.hpp"
+#include "fmi/unit.hpp"
 
 #include <optional>
 

@@ -3,11 +3,11 @@
 // enableTime, as the study closes the loop halfway through the run. With transformDomain the
 // filter is TransformDomainFxLms, which takes the reference in while open so that it starts with
 // full transform windows, and may remove a feedback coupling from the reference.
-#include "adaptive/fxlms.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "adaptive_common/filter_state.hpp"
-#include "adaptive_common/sampled_unit.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "fmu_controllers/adaptive_common/filter_state.hpp"
+#include "fmu_controllers/adaptive_common/sampled_unit.hpp"
+#include "fmi/unit.hpp"
 
 #include <optional>
 

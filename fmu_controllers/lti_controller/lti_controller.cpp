@@ -10,9 +10,9 @@
 // its identity at compile time: AVCOSIM_CONTROLLER_ID (model name and identifier),
 // AVCOSIM_CONTROLLER_GUID, AVCOSIM_CONTROLLER_DESCRIPTION and AVCOSIM_CONTROLLER_FILE (the
 // default controllerFile, shipped in its resources).
-#include "avcosim/fmi/unit.hpp"
-#include "lti/held_input_stepper.hpp"
-#include "lti/state_space_json.hpp"
+#include "fmi/unit.hpp"
+#include "core/lti/held_input_stepper.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <array>
 #include <cmath>

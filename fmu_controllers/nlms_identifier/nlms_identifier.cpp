@@ -4,13 +4,13 @@
 // Timing: at step n the excitation output since t(n) is u(n) and the response input r(n) was
 // measured with u(n-1), u(n-2), ... held before it, so the estimate h[k] weighs u(n-k) and h[0]
 // comes out near zero, as the exact sampled response of a strictly proper path.
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/study_sample_rate.hpp"
-#include "adaptive_common/filter_state.hpp"
-#include "adaptive_common/sampled_unit.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "fmu_controllers/adaptive_common/filter_state.hpp"
+#include "fmu_controllers/adaptive_common/sampled_unit.hpp"
+#include "fmi/unit.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -4,11 +4,11 @@
 // taking the reference in meanwhile so that the first fit has full regressors. The weights are
 // fitted by the fast transversal RLS (O(order) per sample; cheaper than the square-root form
 // from order 2 on, see bench/adaptive) or, on request, by the square-root RLS (O(order^2)).
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive_common/filter_state.hpp"
-#include "adaptive_common/sampled_unit.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "fmu_controllers/adaptive_common/filter_state.hpp"
+#include "fmu_controllers/adaptive_common/sampled_unit.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
+#include "fmi/unit.hpp"
 
 #include <optional>
 

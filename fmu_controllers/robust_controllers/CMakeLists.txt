@@ -4,7 +4,7 @@
 add_executable(avcosim-robust-design design_tool.cpp)
 target_link_libraries(avcosim-robust-design PRIVATE avcosim_robust_problem CLI11::CLI11)
 
-set(structure ${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf)
+set(structure ${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf)
 set(design_dir ${CMAKE_CURRENT_BINARY_DIR}/designs)
 # One run gives the seven designs and their record (designs.json, which the robust study reads):
 # H-infinity; on Annex A's model and on the accelerations with their force terms, a complex DK

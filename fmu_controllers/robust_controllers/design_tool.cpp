@@ -3,12 +3,12 @@
 // with designs.json, the record the robust study reads (design_record.hpp), which names the unit
 // each design is packed into. Run at build time to give each controller unit its default
 // resource; FMI-free.
-#include "model/structure_loader.hpp"
-#include "robust_problem/analysis_grid.hpp"
-#include "robust_problem/design_record.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/robust_designs.hpp"
-#include "robust_problem/uncertain_plant.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "core/robust_problem/analysis_grid.hpp"
+#include "core/robust_problem/design_record.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/robust_designs.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
-#include "disturbance_source/disturbance_source.hpp"
+#include "fmu_plant/disturbance_source/disturbance_source.hpp"
 
-#include "signal/number_list.hpp"
+#include "core/signal/number_list.hpp"
 
 #include <cmath>
 #include <cstdint>

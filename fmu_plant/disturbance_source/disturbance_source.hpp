@@ -2,10 +2,10 @@
 // coloured noise, white noise, a multisine, a step or a single-sample impulse.
 #pragma once
 
-#include "avcosim/fmi/unit.hpp"
-#include "signal/coloured_noise.hpp"
-#include "signal/gaussian_noise.hpp"
-#include "signal/multisine.hpp"
+#include "fmi/unit.hpp"
+#include "core/signal/coloured_noise.hpp"
+#include "core/signal/gaussian_noise.hpp"
+#include "core/signal/multisine.hpp"
 
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 // The DisturbanceSource's static facts and factory, called by the FMI export layer.
-#include "disturbance_source/disturbance_source.hpp"
+#include "fmu_plant/disturbance_source/disturbance_source.hpp"
 
 avcosim::fmi::UnitInfo avcosimUnitInfo() {
     avcosim::fmi::UnitInfo info;

@@ -6,11 +6,8 @@ add_library(avcosim_three_cart_plant STATIC
   input_delay.cpp
   structure_overrides.cpp
   three_cart_plant.cpp)
-target_include_directories(avcosim_three_cart_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avcosim_three_cart_plant
   PUBLIC avcosim_plant_model avcosim_signal avcosim_fmi_layer ${AVCOSIM_CVODE_LIBS})
-# Variable specs use designated initializers; GCC 12 warns about each member left to its default.
-target_compile_options(avcosim_three_cart_plant PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 
 add_fmu(ThreeCartPlant
   SOURCES unit_entry.cpp

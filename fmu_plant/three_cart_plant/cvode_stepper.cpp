@@ -1,4 +1,4 @@
-#include "three_cart_plant/cvode_stepper.hpp"
+#include "fmu_plant/three_cart_plant/cvode_stepper.hpp"
 
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>

@@ -3,8 +3,8 @@
 // and restarting there is what keeps the integration accurate across the jumps.
 #pragma once
 
-#include "model/plant_dynamics.hpp"
-#include "three_cart_plant/plant_stepper.hpp"
+#include "core/plant/plant_dynamics.hpp"
+#include "fmu_plant/three_cart_plant/plant_stepper.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

@@ -1,4 +1,4 @@
-#include "three_cart_plant/structure_overrides.hpp"
+#include "fmu_plant/three_cart_plant/structure_overrides.hpp"
 
 #include <cmath>
 #include <stdexcept>

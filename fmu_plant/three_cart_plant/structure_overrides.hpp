@@ -3,7 +3,7 @@
 // error. Per-spring values win over the values for all springs.
 #pragma once
 
-#include "model/structure.hpp"
+#include "core/plant/structure.hpp"
 
 #include <array>
 

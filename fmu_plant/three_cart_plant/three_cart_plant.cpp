@@ -1,9 +1,9 @@
-#include "three_cart_plant/three_cart_plant.hpp"
+#include "fmu_plant/three_cart_plant/three_cart_plant.hpp"
 
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
-#include "three_cart_plant/cvode_stepper.hpp"
-#include "three_cart_plant/zoh_stepper.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "fmu_plant/three_cart_plant/cvode_stepper.hpp"
+#include "fmu_plant/three_cart_plant/zoh_stepper.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,13 +2,13 @@
 // input delay, accelerometers with seeded noise, integrated exactly (ZOH map) or by CVODE.
 #pragma once
 
-#include "avcosim/fmi/unit.hpp"
-#include "model/plant_dynamics.hpp"
-#include "model/structure.hpp"
-#include "signal/gaussian_noise.hpp"
-#include "three_cart_plant/input_delay.hpp"
-#include "three_cart_plant/plant_stepper.hpp"
-#include "three_cart_plant/structure_overrides.hpp"
+#include "fmi/unit.hpp"
+#include "core/plant/plant_dynamics.hpp"
+#include "core/plant/structure.hpp"
+#include "core/signal/gaussian_noise.hpp"
+#include "fmu_plant/three_cart_plant/input_delay.hpp"
+#include "fmu_plant/three_cart_plant/plant_stepper.hpp"
+#include "fmu_plant/three_cart_plant/structure_overrides.hpp"
 
 #include <array>
 #include <filesystem>

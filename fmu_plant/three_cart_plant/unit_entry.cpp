@@ -1,5 +1,5 @@
 // The ThreeCartPlant's static facts and factory, called by the FMI export layer.
-#include "three_cart_plant/three_cart_plant.hpp"
+#include "fmu_plant/three_cart_plant/three_cart_plant.hpp"
 
 avcosim::fmi::UnitInfo avcosimUnitInfo() {
     avcosim::fmi::UnitInfo info;

@@ -1,4 +1,4 @@
-#include "three_cart_plant/zoh_stepper.hpp"
+#include "fmu_plant/three_cart_plant/zoh_stepper.hpp"
 
 #include <stdexcept>
 #include <string>

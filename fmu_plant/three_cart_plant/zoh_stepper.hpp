@@ -2,8 +2,8 @@
 // inputs held over the step, and about 500 times cheaper than a numerical integrator.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "three_cart_plant/plant_stepper.hpp"
+#include "core/lti/state_space.hpp"
+#include "fmu_plant/three_cart_plant/plant_stepper.hpp"
 
 #include <Eigen/Dense>
 

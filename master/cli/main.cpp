@@ -3,9 +3,9 @@
 // recorded before the failure stays in the CSV. A unit that crashes or (with --timeout) hangs
 // ends the run the same way, see cli/unit_fault_report.hpp; after a crash the exit status is the
 // signal's.
-#include "cli/unit_fault_report.hpp"
-#include "stepping/run_requests.hpp"
-#include "studies/study_registry.hpp"
+#include "master/cli/unit_fault_report.hpp"
+#include "master/stepping/run_requests.hpp"
+#include "master/studies/study_registry.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
-#include "cli/unit_fault_report.hpp"
+#include "master/cli/unit_fault_report.hpp"
 
-#include "recorder/crash_safe_file.hpp"
+#include "master/recorder/crash_safe_file.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -6,7 +6,7 @@
 // the cost of a plant step (about 0.2 us).
 #pragma once
 
-#include "importer/unit_call.hpp"
+#include "master/importer/unit_call.hpp"
 
 #include <memory>
 

@@ -1,10 +1,10 @@
-#include "archive.hpp"
+#include "master/importer/archive.hpp"
 
 #include <fstream>
 #include <memory>
 #include <zip.h>
 
-#include "import_error.hpp"
+#include "master/importer/import_error.hpp"
 
 namespace avcosim::importer {
 

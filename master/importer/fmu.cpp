@@ -1,10 +1,10 @@
-#include "fmu.hpp"
+#include "master/importer/fmu.hpp"
 
 #include <cstdlib>
 #include <dlfcn.h>
 
-#include "archive.hpp"
-#include "import_error.hpp"
+#include "master/importer/archive.hpp"
+#include "master/importer/import_error.hpp"
 
 namespace avcosim::importer {
 

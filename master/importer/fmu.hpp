@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "avcosim/fmi/fmi2_abi.h"
-#include "model_description.hpp"
+#include "fmi/fmi2_abi.h"
+#include "master/importer/model_description.hpp"
 
 namespace avcosim::importer {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "avcosim/fmi/fmi2_abi.h"
+#include "fmi/fmi2_abi.h"
 
 namespace avcosim::importer {
 

@@ -1,4 +1,4 @@
-#include "instance.hpp"
+#include "master/importer/instance.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -9,7 +9,7 @@
 #include <iostream>
 #include <utility>
 
-#include "unit_call.hpp"
+#include "master/importer/unit_call.hpp"
 
 namespace avcosim::importer {
 

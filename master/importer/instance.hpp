@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "fmu.hpp"
-#include "import_error.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/import_error.hpp"
 
 namespace avcosim::importer {
 

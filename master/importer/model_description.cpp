@@ -1,4 +1,4 @@
-#include "model_description.hpp"
+#include "master/importer/model_description.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <set>
 #include <tinyxml2.h>
 
-#include "import_error.hpp"
+#include "master/importer/import_error.hpp"
 
 namespace avcosim::importer {
 

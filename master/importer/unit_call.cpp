@@ -1,4 +1,4 @@
-#include "unit_call.hpp"
+#include "master/importer/unit_call.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "recorder/crash_safe_file.hpp"
+#include "master/recorder/crash_safe_file.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "recorder/csv_file_observer.hpp"
+#include "master/recorder/csv_file_observer.hpp"
 
 #include <vector>
 

@@ -3,8 +3,8 @@
 // when the run ends, so that a failed run keeps every row recorded before the failure.
 #pragma once
 
-#include "recorder/csv_recorder.hpp"
-#include "stepping/observer.hpp"
+#include "master/recorder/csv_recorder.hpp"
+#include "master/stepping/observer.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "recorder/csv_recorder.hpp"
+#include "master/recorder/csv_recorder.hpp"
 
 #include <algorithm>
 #include <charconv>

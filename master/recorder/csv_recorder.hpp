@@ -5,7 +5,7 @@
 // and a crash handler or a watchdog can still save every whole row when a unit crashes or hangs.
 #pragma once
 
-#include "recorder/crash_safe_file.hpp"
+#include "master/recorder/crash_safe_file.hpp"
 
 #include <filesystem>
 #include <span>

@@ -1,4 +1,4 @@
-#include "recorder/csv_table.hpp"
+#include "master/recorder/csv_table.hpp"
 
 #include <cstdlib>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "recorder/time_series_recorder.hpp"
+#include "master/recorder/time_series_recorder.hpp"
 
 #include <stdexcept>
 

@@ -3,7 +3,7 @@
 // whole grid is reserved when the run starts, so that recording a point allocates nothing.
 #pragma once
 
-#include "stepping/observer.hpp"
+#include "master/stepping/observer.hpp"
 
 #include <string>
 #include <vector>

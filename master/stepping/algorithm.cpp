@@ -1,4 +1,4 @@
-#include "stepping/algorithm.hpp"
+#include "master/stepping/algorithm.hpp"
 
 #include <stdexcept>
 

@@ -1,8 +1,8 @@
-#include "stepping/co_simulation.hpp"
+#include "master/stepping/co_simulation.hpp"
 
-#include "stepping/algebraic_loops.hpp"
-#include "stepping/step_order.hpp"
-#include "stepping/loaded_component.hpp"
+#include "master/stepping/algebraic_loops.hpp"
+#include "master/stepping/step_order.hpp"
+#include "master/stepping/loaded_component.hpp"
 
 #include <algorithm>
 #include <numeric>

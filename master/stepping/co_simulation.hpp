@@ -9,12 +9,12 @@
 // units have after initialization.
 #pragma once
 
-#include "stepping/algebraic_loops.hpp"
-#include "stepping/algorithm.hpp"
-#include "stepping/coupled_component.hpp"
-#include "stepping/observer.hpp"
-#include "stepping/time_grid.hpp"
-#include "system/system_description.hpp"
+#include "master/stepping/algebraic_loops.hpp"
+#include "master/stepping/algorithm.hpp"
+#include "master/stepping/coupled_component.hpp"
+#include "master/stepping/observer.hpp"
+#include "master/stepping/time_grid.hpp"
+#include "master/system/system_description.hpp"
 
 #include <optional>
 #include <span>

@@ -1,4 +1,4 @@
-#include "stepping/coupled_component.hpp"
+#include "master/stepping/coupled_component.hpp"
 
 #include <cmath>
 #include <stdexcept>

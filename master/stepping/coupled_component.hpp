@@ -2,8 +2,8 @@
 // variables read from it after each step (connection sources and recorded variables).
 #pragma once
 
-#include "stepping/value_block.hpp"
-#include "stepping/loaded_component.hpp"
+#include "master/stepping/value_block.hpp"
+#include "master/stepping/loaded_component.hpp"
 
 namespace avcosim::master {
 

@@ -1,4 +1,4 @@
-#include "stepping/experiment.hpp"
+#include "master/stepping/experiment.hpp"
 
 #include <stdexcept>
 

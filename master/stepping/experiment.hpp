@@ -2,7 +2,7 @@
 // the system or unit (DefaultExperiment).
 #pragma once
 
-#include "stepping/time_grid.hpp"
+#include "master/stepping/time_grid.hpp"
 
 #include <optional>
 #include <string>

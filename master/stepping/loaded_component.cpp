@@ -1,4 +1,4 @@
-#include "stepping/loaded_component.hpp"
+#include "master/stepping/loaded_component.hpp"
 
 #include <stdexcept>
 

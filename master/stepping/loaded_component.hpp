@@ -2,10 +2,10 @@
 // look-ups of its variables that fail with the component's name in the message.
 #pragma once
 
-#include "system/system_description.hpp"
+#include "master/system/system_description.hpp"
 
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
 
 #include <memory>
 #include <string>

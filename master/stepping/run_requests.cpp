@@ -1,7 +1,7 @@
-#include "stepping/run_requests.hpp"
+#include "master/stepping/run_requests.hpp"
 
-#include "recorder/csv_file_observer.hpp"
-#include "system/ssd_reader.hpp"
+#include "master/recorder/csv_file_observer.hpp"
+#include "master/system/ssd_reader.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -3,9 +3,9 @@
 // a system in memory may have further observers (an in-memory recorder) see the run too.
 #pragma once
 
-#include "stepping/co_simulation.hpp"
-#include "stepping/experiment.hpp"
-#include "stepping/observer.hpp"
+#include "master/stepping/co_simulation.hpp"
+#include "master/stepping/experiment.hpp"
+#include "master/stepping/observer.hpp"
 
 #include <filesystem>
 #include <optional>

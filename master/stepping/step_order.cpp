@@ -1,4 +1,4 @@
-#include "stepping/step_order.hpp"
+#include "master/stepping/step_order.hpp"
 
 #include <algorithm>
 #include <functional>

@@ -1,10 +1,10 @@
-#include "studies/study_registry.hpp"
+#include "master/studies/study_registry.hpp"
 
-#include "studies/adaptive/adaptive_study.hpp"
-#include "studies/closed_loop/closed_loop_study.hpp"
-#include "studies/comparison/comparison_study.hpp"
-#include "studies/identification/identification_study.hpp"
-#include "studies/robust/robust_study.hpp"
+#include "master/studies/adaptive/adaptive_study.hpp"
+#include "master/studies/closed_loop/closed_loop_study.hpp"
+#include "master/studies/comparison/comparison_study.hpp"
+#include "master/studies/identification/identification_study.hpp"
+#include "master/studies/robust/robust_study.hpp"
 
 #include <stdexcept>
 

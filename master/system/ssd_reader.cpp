@@ -1,6 +1,6 @@
-#include "system/ssd_reader.hpp"
+#include "master/system/ssd_reader.hpp"
 
-#include "system/ssd_error.hpp"
+#include "master/system/ssd_error.hpp"
 
 #include <tinyxml2.h>
 

@@ -1,7 +1,7 @@
 // Reads an SSP 1.0 .ssd file into a SystemDescription.
 #pragma once
 
-#include "system/system_description.hpp"
+#include "master/system/system_description.hpp"
 
 #include <filesystem>
 

@@ -1,6 +1,6 @@
-#include "system/ssd_writer.hpp"
+#include "master/system/ssd_writer.hpp"
 
-#include "system/ssd_error.hpp"
+#include "master/system/ssd_error.hpp"
 
 #include <tinyxml2.h>
 

@@ -2,7 +2,7 @@
 // tools) read back.
 #pragma once
 
-#include "system/system_description.hpp"
+#include "master/system/system_description.hpp"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "system/system_description.hpp"
+#include "master/system/system_description.hpp"
 
 #include <cstdio>
 

@@ -1,12 +1,12 @@
 // FxLMS, feedback FxLMS and RLS feedforward in closed loop with known FIR paths, and the
 // compensation of a known feedback coupling. Every loop computes the residual the same way:
 // e(n) = d(n) + (S u)(n), with the controls sent before n.
-#include "adaptive/coupling_compensator.hpp"
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive/vector_ops.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/coupling_compensator.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "core/adaptive/vector_ops.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Every filter reports a divergence or a non-finite input with a message, holds its output at
 // zero and stops adapting: no NaN ever leaves it.
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

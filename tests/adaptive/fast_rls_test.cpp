@@ -1,9 +1,9 @@
 // The fast transversal RLS against the square-root RLS it must equal, sample by sample, and its
 // stability over long runs (3 * 10^5 samples here; bench/adaptive runs 10^7).
-#include "adaptive/fast_rls.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/tapped_delay_line.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/fast_rls.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Delay line, FIR filter, path contribution and FIR files.
-#include "adaptive/fir_file.hpp"
-#include "adaptive/fir_filter.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/tapped_delay_line.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/fir_filter.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // NLMS and RLS identify a known FIR system from white-noise excitation.
-#include "adaptive/misalignment.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/tapped_delay_line.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

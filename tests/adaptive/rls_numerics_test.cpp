@@ -1,7 +1,7 @@
 // RLS against the batch least-squares solution it must equal, and over a million samples.
-#include "adaptive/rls.hpp"
-#include "adaptive/tapped_delay_line.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/tapped_delay_line.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

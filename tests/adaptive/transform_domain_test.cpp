@@ -1,11 +1,11 @@
 // The sliding DFT against a direct transform, and the transform-domain modified FxLMS (plain and
 // feedback forms) in closed loop with known FIR paths: e(n) = d(n) + (S u)(n).
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/sliding_dft.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "known_systems.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/sliding_dft.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "tests/adaptive/known_systems.hpp"
 
 #include <gtest/gtest.h>
 

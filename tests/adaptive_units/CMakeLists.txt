@@ -5,8 +5,6 @@ if(TARGET avcosim_importer AND TARGET FxlmsController_fmu AND TARGET RlsFeedforw
                  unit_errors_test.cpp shipped_estimates_test.cpp default_controllers_test.cpp)
   target_link_libraries(test_adaptive_units PRIVATE avcosim_importer avcosim_adaptive avcosim_plant_model
                         GTest::gtest_main)
-  # The shipped estimates' table (header only), as the units and the tool that made them read it.
-  target_include_directories(test_adaptive_units PRIVATE ${PROJECT_SOURCE_DIR}/fmu_controllers)
   target_compile_definitions(test_adaptive_units PRIVATE AVCOSIM_FMU_DIR="${AVCOSIM_FMU_DIR}")
   add_dependencies(test_adaptive_units NlmsIdentifier_fmu FxlmsController_fmu FeedbackFxlmsController_fmu
                    RlsFeedforwardController_fmu ThreeCartPlant_fmu)

@@ -1,13 +1,13 @@
 // Each controller unit, run through its packed FMU in a known FIR loop, gives sample for sample
 // the control of the core filter called directly with the same inputs; and the loop converges.
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // shipped estimates describe: in a loop whose paths are those estimates (the FIR model of the
 // adaptive-study plant, as the study's FIR loop), it attenuates a two-tone disturbance within its
 // DefaultExperiment.
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // NlmsIdentifier through its packed FMU: identifies a known FIR path fed back to it, writes the
 // estimate the core NLMS reaches on the same excitation when the run ends, and reports the
 // misalignment; never writes into its own resources/.
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/path_contribution.hpp"
-#include "importer/import_error.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "master/importer/import_error.hpp"
 
 #include <gtest/gtest.h>
 

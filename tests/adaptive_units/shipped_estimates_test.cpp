@@ -1,17 +1,17 @@
 // The path estimates the adaptive controller units ship: every file parameter's default names a
 // file in its FMU's resources/, and each file is the adaptive-study plant's path (the plant unit's
 // packed adaptive_study.urdf, sampled exactly) identified as well as NLMS can with its settings.
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/study_sample_rate.hpp"
-#include "adaptive_common/sampled_path_identification.hpp"
-#include "adaptive_common/shipped_path_estimates.hpp"
-#include "lti/held_pulse_response.hpp"
-#include "lti/interconnect.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "fmu_controllers/adaptive_common/sampled_path_identification.hpp"
+#include "fmu_controllers/adaptive_common/shipped_path_estimates.hpp"
+#include "core/lti/held_pulse_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Every adaptive unit refuses a communication step other than 1/1600 s, and a missing FIR file
 // is fmi2Error with a message naming the parameter, not a crash.
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "importer/import_error.hpp"
+#include "master/importer/import_error.hpp"
 
 #include <gtest/gtest.h>
 

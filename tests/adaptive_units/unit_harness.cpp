@@ -1,6 +1,6 @@
-#include "unit_harness.hpp"
+#include "tests/adaptive_units/unit_harness.hpp"
 
-#include "adaptive/fir_file.hpp"
+#include "core/adaptive/fir_file.hpp"
 
 #include <gtest/gtest.h>
 

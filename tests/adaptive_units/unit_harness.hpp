@@ -2,8 +2,8 @@
 // the small FIR loop the controllers are run in.
 #pragma once
 
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
 
 #include <filesystem>
 #include <memory>

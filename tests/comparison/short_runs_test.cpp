@@ -1,16 +1,16 @@
 // One short co-simulated run of each controller through the packed units: bounded, and the
 // residual smaller than open loop with the same disturbance and sensor noise.
-#include "adaptive/fir_file.hpp"
-#include "comparison_design/wideband_hinf_design.hpp"
-#include "lti/state_space_json.hpp"
-#include "model/structure_loader.hpp"
-#include "signal/coloured_noise.hpp"
-#include "signal/metrics.hpp"
-#include "studies/common/plant_paths.hpp"
-#include "studies/common/study_systems.hpp"
-#include "studies/comparison/compared_controllers.hpp"
-#include "studies/comparison/comparison_run.hpp"
-#include "studies/comparison/control_scores.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/comparison_design/wideband_hinf_design.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "core/signal/coloured_noise.hpp"
+#include "core/signal/metrics.hpp"
+#include "master/studies/common/plant_paths.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/studies/comparison/compared_controllers.hpp"
+#include "master/studies/comparison/comparison_run.hpp"
+#include "master/studies/comparison/control_scores.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The H-infinity design for the wide-band plant: verified gamma, stable closed loop, and stable as
 // the co-simulation runs it; the sampled-loop check itself against a closed form.
-#include "comparison_design/sampled_loop.hpp"
-#include "comparison_design/wideband_hinf_design.hpp"
-#include "lti/stability.hpp"
-#include "lti/transfer_function.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
+#include "core/comparison_design/sampled_loop.hpp"
+#include "core/comparison_design/wideband_hinf_design.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/transfer_function.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "conformance_fixture.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
 
 namespace avcosim::conformance {
 

@@ -9,8 +9,8 @@
 #include <set>
 #include <string>
 
-#include "drive.hpp"
-#include "tested_fmu.hpp"
+#include "tests/conformance/drive.hpp"
+#include "tests/conformance/tested_fmu.hpp"
 
 namespace avcosim::conformance {
 

@@ -2,8 +2,8 @@
 // description says; the checks of the other version's calls are filtered out.
 #include <iostream>
 
-#include "conformance_fixture.hpp"
-#include "start_arguments.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
+#include "tests/conformance/start_arguments.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <set>
 #include <unistd.h>
 
-#include "conformance_fixture.hpp"
-#include "fmu.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
+#include "master/importer/fmu.hpp"
 
 namespace avcosim::conformance {
 namespace {

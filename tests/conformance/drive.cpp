@@ -1,4 +1,4 @@
-#include "drive.hpp"
+#include "tests/conformance/drive.hpp"
 
 #include <charconv>
 #include <cmath>

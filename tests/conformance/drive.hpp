@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "tested_fmu.hpp"
+#include "tests/conformance/tested_fmu.hpp"
 
 namespace avcosim::conformance {
 

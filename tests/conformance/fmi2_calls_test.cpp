@@ -1,7 +1,7 @@
 // FMI 2.0 only: every fmi2* Co-Simulation call in every state the suite reaches, against the
 // standard's table (§4.2.4), and the arguments of fmi2Instantiate.
-#include "conformance_fixture.hpp"
-#include "fmi2_tested_fmu.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
+#include "tests/conformance/fmi2_tested_fmu.hpp"
 
 namespace avcosim::conformance {
 namespace {

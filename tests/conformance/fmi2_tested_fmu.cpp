@@ -1,4 +1,4 @@
-#include "fmi2_tested_fmu.hpp"
+#include "tests/conformance/fmi2_tested_fmu.hpp"
 
 #include <cstdarg>
 #include <cstdio>

@@ -2,8 +2,8 @@
 // the FMI 2.0-only checks.
 #pragma once
 
-#include "fmu.hpp"
-#include "tested_fmu.hpp"
+#include "master/importer/fmu.hpp"
+#include "tests/conformance/tested_fmu.hpp"
 
 namespace avcosim::conformance {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "conformance_fixture.hpp"
-#include "fmi3_tested_fmu.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
+#include "tests/conformance/fmi3_tested_fmu.hpp"
 
 namespace avcosim::conformance {
 namespace {

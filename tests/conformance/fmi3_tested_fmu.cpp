@@ -1,4 +1,4 @@
-#include "fmi3_tested_fmu.hpp"
+#include "tests/conformance/fmi3_tested_fmu.hpp"
 
 #include <dlfcn.h>
 #include <stdlib.h>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tinyxml2.h>
 
-#include "archive.hpp"
+#include "master/importer/archive.hpp"
 
 namespace avcosim::conformance {
 

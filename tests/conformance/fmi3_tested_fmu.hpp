@@ -3,8 +3,8 @@
 // public for the FMI 3.0-only checks.
 #pragma once
 
-#include "avcosim/fmi/fmi3_abi.h"
-#include "tested_fmu.hpp"
+#include "fmi/fmi3_abi.h"
+#include "tests/conformance/tested_fmu.hpp"
 
 namespace avcosim::conformance {
 

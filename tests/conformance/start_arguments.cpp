@@ -1,4 +1,4 @@
-#include "start_arguments.hpp"
+#include "tests/conformance/start_arguments.hpp"
 
 namespace avcosim::conformance {
 

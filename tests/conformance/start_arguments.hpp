@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "drive.hpp"
+#include "tests/conformance/drive.hpp"
 
 namespace avcosim::conformance {
 

@@ -11,7 +11,7 @@
 #include <random>
 #include <thread>
 
-#include "conformance_fixture.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
 
 namespace avcosim::conformance {
 namespace {

@@ -2,7 +2,7 @@
 // DefaultExperiment's: taken (with finite outputs) when the flag is true, refused when it is false.
 #include <cmath>
 
-#include "conformance_fixture.hpp"
+#include "tests/conformance/conformance_fixture.hpp"
 
 namespace avcosim::conformance {
 namespace {

@@ -1,11 +1,11 @@
-#include "tested_fmu.hpp"
+#include "tests/conformance/tested_fmu.hpp"
 
 #include <stdexcept>
 #include <tinyxml2.h>
 #include <zip.h>
 
-#include "fmi2_tested_fmu.hpp"
-#include "fmi3_tested_fmu.hpp"
+#include "tests/conformance/fmi2_tested_fmu.hpp"
+#include "tests/conformance/fmi3_tested_fmu.hpp"
 
 namespace avcosim::conformance {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "drive.hpp"
-#include "start_arguments.hpp"
+#include "tests/conformance/drive.hpp"
+#include "tests/conformance/start_arguments.hpp"
 
 namespace avcosim::conformance {
 namespace {

@@ -17,7 +17,6 @@ add_executable(fmi_tests
   $<TARGET_OBJECTS:ConformanceProbe_unit>)
 target_link_libraries(fmi_tests PRIVATE avcosim_fmi_export avcosim_fmi3_export avcosim_fmi_describe tinyxml2::tinyxml2
                       GTest::gtest_main)
-target_compile_options(fmi_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
 target_compile_definitions(fmi_tests PRIVATE AVCOSIM_PROBE_RESOURCES="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(fmi_tests)

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "avcosim/fmi/call_state.hpp"
+#include "fmi/call_state.hpp"
 
 namespace avcosim::fmi {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi::probe {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #define AVCOSIM_FMI3_EXPORT  // declares the fmi3* prototypes
-#include "avcosim/fmi/fmi3_abi.h"
+#include "fmi/fmi3_abi.h"
 
 namespace {
 

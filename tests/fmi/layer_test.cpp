@@ -7,7 +7,7 @@
 #include <vector>
 
 #define AVCOSIM_FMI2_EXPORT  // declares the fmi2* prototypes
-#include "avcosim/fmi/fmi2_abi.h"
+#include "fmi/fmi2_abi.h"
 
 namespace {
 

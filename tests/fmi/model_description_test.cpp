@@ -3,8 +3,8 @@
 
 #include <tinyxml2.h>
 
-#include "avcosim/fmi/model_description.hpp"
-#include "avcosim/fmi/variable_rules.hpp"
+#include "fmi/model_description.hpp"
+#include "fmi/variable_rules.hpp"
 
 namespace avcosim::fmi {
 namespace {

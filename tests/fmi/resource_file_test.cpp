@@ -1,7 +1,7 @@
 // Context::resourceFile: the one rule every unit uses to find the file a parameter names.
 #include <gtest/gtest.h>
 
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "avcosim/fmi/resource_uri.hpp"
+#include "fmi/resource_uri.hpp"
 
 namespace avcosim::fmi {
 namespace {

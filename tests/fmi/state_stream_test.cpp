@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "avcosim/fmi/variable_rules.hpp"
+#include "fmi/variable_rules.hpp"
 
 namespace avcosim::fmi {
 namespace {

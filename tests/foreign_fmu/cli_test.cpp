@@ -1,9 +1,9 @@
 // `avcosim simulate` and `avcosim run` on the foreign FMUs, as a process: CSV against the closed
 // form, a system joining a foreign FMU with one of the project's, the coupling offset of each
 // algorithm, and algebraic loops told apart from ordering cycles.
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
-#include "recorder/csv_table.hpp"
+#include "master/recorder/csv_table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // t = 0.5 on (fmi2Discard, fmi2Error, fmi2Fatal, a crash, a call that never returns), avcosim
 // stops with one line naming the instance, its model, the call and the time, exits non-zero and
 // keeps in the CSV every row computed before the fault (t = 0, 0.1, ..., 0.5).
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
-#include "recorder/csv_table.hpp"
+#include "master/recorder/csv_table.hpp"
 
 #include <gtest/gtest.h>
 

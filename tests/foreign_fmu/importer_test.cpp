@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
 
 namespace avcosim::importer {
 namespace {

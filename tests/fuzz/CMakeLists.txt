@@ -8,7 +8,6 @@
 set(fuzz_source ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(avcosim_fuzz_support STATIC scratch_folder.cpp unit_kinds.cpp)
-target_include_directories(avcosim_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(avcosim_fuzz_support PRIVATE AVCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            AVCOSIM_FMU_DIR="${AVCOSIM_FMU_DIR}")
 

@@ -1,10 +1,10 @@
 // The robust designs' record (designs.json) as the robust study reads it, beside the controller
 // files of a small record written at start. Contract: RobustDesigns, or std::invalid_argument
 // (malformed) / std::runtime_error (unreadable).
-#include "fuzz_target.hpp"
-#include "small_design_record.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
+#include "tests/fuzz/small_design_record.hpp"
 
-#include "robust_problem/design_record.hpp"
+#include "core/robust_problem/design_record.hpp"
 
 #include <stdexcept>
 

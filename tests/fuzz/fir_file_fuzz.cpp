@@ -1,8 +1,8 @@
 // FIR coefficient files, JSON or text by the file name: the first input byte chooses which (odd:
 // JSON), the rest is the file. Contract: a FirModel, or FirFileError.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "adaptive/fir_file.hpp"
+#include "core/adaptive/fir_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size == 0) return 0;

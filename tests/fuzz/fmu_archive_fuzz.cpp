@@ -1,11 +1,11 @@
 // An FMU archive as the importer opens it: unpacked into a fresh folder, then its
 // modelDescription.xml parsed when there is one. Its library is not loaded: loading one runs its
 // code. Contract: unpacked below the folder (nothing written elsewhere), or ImportError.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "importer/archive.hpp"
-#include "importer/import_error.hpp"
-#include "importer/model_description.hpp"
+#include "master/importer/archive.hpp"
+#include "master/importer/import_error.hpp"
+#include "master/importer/model_description.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto archive = avcosim::fuzz::writeScratchFile("unit.fmu", data, size);

@@ -1,9 +1,9 @@
 // An FMI 2.0 modelDescription.xml as the importer reads it. Contract: a ModelDescription, or
 // ImportError.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "importer/import_error.hpp"
-#include "importer/model_description.hpp"
+#include "master/importer/import_error.hpp"
+#include "master/importer/model_description.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {

@@ -3,7 +3,7 @@
 // -runs=0, so that ctest replays the seed corpus and the regression inputs in every build. An
 // input that takes over kSecondsPerInput ends the process (SIGALRM), as libFuzzer's -timeout
 // does in scripts/fuzz.sh: a hang fails the test instead of stalling it.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
 #include <fstream>
 #include <iostream>

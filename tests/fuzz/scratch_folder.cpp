@@ -1,4 +1,4 @@
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
 #include <cstdlib>
 #include <fstream>

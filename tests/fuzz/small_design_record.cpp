@@ -1,4 +1,4 @@
-#include "small_design_record.hpp"
+#include "tests/fuzz/small_design_record.hpp"
 
 namespace avcosim::fuzz {
 

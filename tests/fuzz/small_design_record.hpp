@@ -2,7 +2,7 @@
 // target's controller files, and (as written by writeDesignRecord) its seed.
 #pragma once
 
-#include "robust_problem/robust_designs.hpp"
+#include "core/robust_problem/robust_designs.hpp"
 
 namespace avcosim::fuzz {
 

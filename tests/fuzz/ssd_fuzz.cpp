@@ -1,8 +1,8 @@
 // An SSP System Structure Description. Contract: a SystemDescription, or SsdError.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "system/ssd_error.hpp"
-#include "system/ssd_reader.hpp"
+#include "master/system/ssd_error.hpp"
+#include "master/system/ssd_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {

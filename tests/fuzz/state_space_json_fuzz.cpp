@@ -1,8 +1,8 @@
 // The LtiController's state-space JSON. Contract: a valid StateSpace, or std::invalid_argument
 // (malformed) / std::runtime_error (unreadable).
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "lti/state_space_json.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "unit_kinds.hpp"
+#include "tests/fuzz/unit_kinds.hpp"
 
 #include <stdexcept>
 

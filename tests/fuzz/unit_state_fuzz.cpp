@@ -2,10 +2,10 @@
 // fmi2SetFMUstate, one fmi2DoStep from the state's own time and fmi2GetReal of every Real:
 // bytes from outside that reach the unit's saved-state decoding and its step. Contract: every
 // call returns (fmi2Error for a state it refuses); no crash, no hang, no leak.
-#include "fuzz_target.hpp"
-#include "unit_kinds.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
+#include "tests/fuzz/unit_kinds.hpp"
 
-#include "importer/instance.hpp"
+#include "master/importer/instance.hpp"
 
 #include <cstdio>
 #include <cstdlib>

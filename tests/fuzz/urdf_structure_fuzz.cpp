@@ -1,8 +1,8 @@
 // The plant's structure file: URDF (urdfdom) with the avcosim:structure extension (tinyxml2).
 // Contract: a Structure, or StructureError.
-#include "fuzz_target.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
 
-#include "model/structure_loader.hpp"
+#include "core/plant/structure_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {

@@ -2,12 +2,12 @@
 // (tests/fuzz/corpus in the tree; the target fuzz_seeds of the build rewrites it): the project's
 // own structure, system, controller, FIR and model description files, a small design record, a
 // small FMU archive, and for each unit kind its serialised FMU state after 0, 1 and 7 steps.
-#include "fuzz_target.hpp"
-#include "small_design_record.hpp"
-#include "unit_kinds.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
+#include "tests/fuzz/small_design_record.hpp"
+#include "tests/fuzz/unit_kinds.hpp"
 
-#include "importer/instance.hpp"
-#include "robust_problem/design_record.hpp"
+#include "master/importer/instance.hpp"
+#include "core/robust_problem/design_record.hpp"
 
 #include <zip.h>
 

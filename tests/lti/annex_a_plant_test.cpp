@@ -1,9 +1,9 @@
 // The generalized plant of the study's Annex A built with connect/sumblk, checked channel by
 // channel against products of the blocks' own frequency responses.
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/sum_block.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "lti/frequency_response.hpp"
-#include "lti/stability.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "lti/held_input_stepper.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/lti/held_input_stepper.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/loop_closure.hpp"
-#include "lti/stability.hpp"
-#include "lti/sum_block.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/loop_closure.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "lti/interconnect.hpp"
-#include "lti/lqg.hpp"
-#include "lti/stability.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/lqg.hpp"
+#include "core/lti/stability.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "lti/lqg.hpp"
-#include "lti/riccati.hpp"
+#include "core/lti/lqg.hpp"
+#include "core/lti/riccati.hpp"
 
 #include <gtest/gtest.h>
 

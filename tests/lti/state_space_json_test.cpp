@@ -1,4 +1,4 @@
-#include "lti/state_space_json.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "lti/sum_block.hpp"
+#include "core/lti/sum_block.hpp"
 
 #include <gtest/gtest.h>
 

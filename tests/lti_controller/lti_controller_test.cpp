@@ -1,6 +1,6 @@
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
-#include "lti/state_space_json.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
+#include "core/lti/state_space_json.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,7 +13,7 @@ target_compile_definitions(test_master_base PRIVATE AVCOSIM_SYSTEMS_DIR="${PROJE
 add_executable(test_master_closed_loop_design closed_loop_design_test.cpp)
 target_link_libraries(test_master_closed_loop_design PRIVATE avcosim_study_closed_loop GTest::gtest_main)
 target_compile_definitions(test_master_closed_loop_design PRIVATE
-  AVCOSIM_ROBUST_STRUCTURE="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf")
+  AVCOSIM_ROBUST_STRUCTURE="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf")
 add_test(NAME master_closed_loop_design COMMAND test_master_closed_loop_design)
 
 # End to end through the packed units (build them first: the 'fmus' target).

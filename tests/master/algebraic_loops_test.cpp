@@ -1,5 +1,5 @@
 // Algebraic loops from connections and feedthrough, without FMUs.
-#include "stepping/algebraic_loops.hpp"
+#include "master/stepping/algebraic_loops.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The avcosim command as a process: clear one-line errors with a non-zero exit code, and the
 // CSV grid of `simulate`.
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
-#include "recorder/csv_table.hpp"
+#include "master/recorder/csv_table.hpp"
 
 #include <gtest/gtest.h>
 

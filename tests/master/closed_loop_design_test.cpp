@@ -1,10 +1,10 @@
 // The study's LQG and its monolithic loop, without any FMU: the design must be worth
 // co-simulating (it attenuates x2) and the exact discretisation must converge as h falls.
-#include "studies/closed_loop/closed_loop_setup.hpp"
+#include "master/studies/closed_loop/closed_loop_setup.hpp"
 
-#include "lti/state_space_json.hpp"
-#include "signal/coloured_noise.hpp"
-#include "signal/metrics.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/signal/coloured_noise.hpp"
+#include "core/signal/metrics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The closed loop through the packed units (DisturbanceSource -> ThreeCartPlant <-> LtiController)
 // against the monolithic solution of the same loop, for both orderings and three steps.
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
-#include "stepping/run_requests.hpp"
-#include "studies/closed_loop/closed_loop_comparison.hpp"
-#include "studies/closed_loop/closed_loop_study.hpp"
-#include "studies/common/recorded_run.hpp"
+#include "master/stepping/run_requests.hpp"
+#include "master/studies/closed_loop/closed_loop_comparison.hpp"
+#include "master/studies/closed_loop/closed_loop_study.hpp"
+#include "master/studies/common/recorded_run.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
 #include <cstdlib>
 #include <fstream>

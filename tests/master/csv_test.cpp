@@ -1,5 +1,5 @@
-#include "recorder/csv_recorder.hpp"
-#include "recorder/csv_table.hpp"
+#include "master/recorder/csv_recorder.hpp"
+#include "master/recorder/csv_table.hpp"
 
 #include <gtest/gtest.h>
 

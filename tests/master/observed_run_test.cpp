@@ -1,10 +1,10 @@
 // A run through the packed units seen by several observers: the in-memory record is the CSV bit
 // for bit, and a run stopped by a failing observer ends every observer with the points so far.
-#include "recorder/csv_table.hpp"
-#include "recorder/time_series_recorder.hpp"
-#include "stepping/run_requests.hpp"
+#include "master/recorder/csv_table.hpp"
+#include "master/recorder/time_series_recorder.hpp"
+#include "master/stepping/run_requests.hpp"
 
-#include "command_line.hpp"
+#include "tests/master/command_line.hpp"
 
 #include <gtest/gtest.h>
 

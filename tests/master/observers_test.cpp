@@ -1,8 +1,8 @@
 // The two recorders as observers of a run, without units: the in-memory series holds what it
 // was given, bit for bit, and the CSV observer writes the file CsvTable reads back.
-#include "recorder/csv_file_observer.hpp"
-#include "recorder/csv_table.hpp"
-#include "recorder/time_series_recorder.hpp"
+#include "master/recorder/csv_file_observer.hpp"
+#include "master/recorder/csv_table.hpp"
+#include "master/recorder/time_series_recorder.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "stepping/time_grid.hpp"
+#include "master/stepping/time_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,12 +2,12 @@
 // parameter of that unit's model description (the file the FMU packs) with the type bound, and
 // every number crosses as text that reads back to the same double, both as the importer and the
 // units parse it and through the packed plant unit itself.
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
-#include "importer/model_description.hpp"
-#include "signal/number_list.hpp"
-#include "stepping/loaded_component.hpp"
-#include "studies/common/unit_settings.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
+#include "master/importer/model_description.hpp"
+#include "core/signal/number_list.hpp"
+#include "master/stepping/loaded_component.hpp"
+#include "master/studies/common/unit_settings.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 add_executable(plant_model_tests structure_loader_test.cpp linear_models_test.cpp plant_dynamics_test.cpp)
 target_link_libraries(plant_model_tests PRIVATE avcosim_plant_model GTest::gtest_main)
 target_compile_definitions(plant_model_tests PRIVATE
-  AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
+  AVCOSIM_PLANT_RESOURCE_DIR="${AVCOSIM_PLANT_RESOURCE_DIR}")
 add_test(NAME plant_model_tests COMMAND plant_model_tests)
 
 # The ThreeCartPlant's steppers and delay, and both unit classes driven directly.
@@ -10,8 +10,7 @@ add_executable(plant_unit_tests steppers_test.cpp input_delay_test.cpp three_car
                disturbance_source_test.cpp)
 target_link_libraries(plant_unit_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source GTest::gtest_main)
 target_compile_definitions(plant_unit_tests PRIVATE
-  AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
-target_compile_options(plant_unit_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+  AVCOSIM_PLANT_RESOURCE_DIR="${AVCOSIM_PLANT_RESOURCE_DIR}")
 add_test(NAME plant_unit_tests COMMAND plant_unit_tests)
 
 # Both units through the packed FMUs and their C ABI (needs the importer).
@@ -20,7 +19,7 @@ if(TARGET avcosim_importer)
   target_link_libraries(plant_fmu_tests PRIVATE avcosim_importer avcosim_plant_model GTest::gtest_main)
   add_dependencies(plant_fmu_tests ThreeCartPlant_fmu DisturbanceSource_fmu)
   target_compile_definitions(plant_fmu_tests PRIVATE
-    AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources"
+    AVCOSIM_PLANT_RESOURCE_DIR="${AVCOSIM_PLANT_RESOURCE_DIR}"
     AVCOSIM_PLANT_FMU="${AVCOSIM_FMU_DIR}/ThreeCartPlant.fmu"
     AVCOSIM_SOURCE_FMU="${AVCOSIM_FMU_DIR}/DisturbanceSource.fmu")
   add_test(NAME plant_fmu_tests COMMAND plant_fmu_tests)
@@ -31,6 +30,5 @@ add_executable(plant_allocation_tests allocation_test.cpp)
 target_link_libraries(plant_allocation_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source GTest::gtest_main)
 target_link_options(plant_allocation_tests PRIVATE -Wl,--wrap=malloc)
 target_compile_definitions(plant_allocation_tests PRIVATE
-  AVCOSIM_PLANT_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
-target_compile_options(plant_allocation_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-missing-field-initializers>)
+  AVCOSIM_PLANT_RESOURCE_DIR="${AVCOSIM_PLANT_RESOURCE_DIR}")
 add_test(NAME plant_allocation_tests COMMAND plant_allocation_tests)

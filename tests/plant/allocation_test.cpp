@@ -1,6 +1,6 @@
 // doStep must not allocate. Counts operator new, and malloc calls from the statically linked
 // project code (Eigen allocates with malloc) through the linker's --wrap=malloc.
-#include "unit_fixture.hpp"
+#include "tests/plant/unit_fixture.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The DisturbanceSource unit driven directly.
-#include "signal/coloured_noise.hpp"
-#include "signal/metrics.hpp"
-#include "unit_fixture.hpp"
+#include "core/signal/coloured_noise.hpp"
+#include "core/signal/metrics.hpp"
+#include "tests/plant/unit_fixture.hpp"
 
 #include <gtest/gtest.h>
 

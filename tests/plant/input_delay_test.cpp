@@ -1,4 +1,4 @@
-#include "three_cart_plant/input_delay.hpp"
+#include "fmu_plant/three_cart_plant/input_delay.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "model/linear_models.hpp"
+#include "core/plant/linear_models.hpp"
 
-#include "model/structure_loader.hpp"
-#include "urdf_fixture.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

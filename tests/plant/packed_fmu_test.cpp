@@ -1,10 +1,10 @@
 // The packed ThreeCartPlant and DisturbanceSource FMUs through their C ABI.
-#include "importer/fmu.hpp"
-#include "importer/instance.hpp"
-#include "lti/state_space.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
-#include "urdf_fixture.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/importer/instance.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "model/plant_dynamics.hpp"
+#include "core/plant/plant_dynamics.hpp"
 
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
-#include "urdf_fixture.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // CVODE against the exact solution, and the ZOH map against a single matrix exponential.
-#include "model/linear_models.hpp"
-#include "model/plant_dynamics.hpp"
-#include "model/structure_loader.hpp"
-#include "three_cart_plant/cvode_stepper.hpp"
-#include "three_cart_plant/zoh_stepper.hpp"
-#include "urdf_fixture.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/plant_dynamics.hpp"
+#include "core/plant/structure_loader.hpp"
+#include "fmu_plant/three_cart_plant/cvode_stepper.hpp"
+#include "fmu_plant/three_cart_plant/zoh_stepper.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

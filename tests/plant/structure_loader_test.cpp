@@ -1,6 +1,6 @@
-#include "model/structure_loader.hpp"
+#include "core/plant/structure_loader.hpp"
 
-#include "urdf_fixture.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The unit class itself: integrators, noise, delay, state, errors.
-#include "unit_fixture.hpp"
-#include "urdf_fixture.hpp"
+#include "tests/plant/unit_fixture.hpp"
+#include "tests/plant/urdf_fixture.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // a Context that serves the shipped resources and keeps the log.
 #pragma once
 
-#include "disturbance_source/disturbance_source.hpp"
-#include "three_cart_plant/three_cart_plant.hpp"
+#include "fmu_plant/disturbance_source/disturbance_source.hpp"
+#include "fmu_plant/three_cart_plant/three_cart_plant.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-#include "robust/dg_scaling_fit.hpp"
+#include "core/robust/dg_scaling_fit.hpp"
 
-#include "lti/frequency_response.hpp"
-#include "robust/mu_lower_bound.hpp"
-#include "robust/mu_upper_bound.hpp"
-#include "test_systems.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/robust/mu_lower_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "robust/dk_iteration.hpp"
-#include "robust/robust_margins.hpp"
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/stability.hpp"
-#include "lti/sum_block.hpp"
-#include "lti/transfer_function.hpp"
-#include "test_systems.hpp"
+#include "core/robust/dk_iteration.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/sum_block.hpp"
+#include "core/lti/transfer_function.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

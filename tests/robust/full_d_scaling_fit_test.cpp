@@ -1,7 +1,7 @@
-#include "robust/full_d_scaling_fit.hpp"
+#include "core/robust/full_d_scaling_fit.hpp"
 
-#include "lti/frequency_response.hpp"
-#include "lti/stability.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/stability.hpp"
 
 #include <gtest/gtest.h>
 

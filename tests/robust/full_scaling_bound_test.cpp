@@ -1,8 +1,8 @@
-#include "robust/full_scaling_bound.hpp"
-#include "robust/mu_lower_bound.hpp"
-#include "robust/mu_upper_bound.hpp"
+#include "core/robust/full_scaling_bound.hpp"
+#include "core/robust/mu_lower_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
 
-#include "test_systems.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "robust/g_scaling_transform.hpp"
+#include "core/robust/g_scaling_transform.hpp"
 
-#include "lti/frequency_response.hpp"
-#include "lti/stability.hpp"
-#include "test_systems.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/stability.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

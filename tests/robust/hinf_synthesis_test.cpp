@@ -1,9 +1,9 @@
-#include "robust/frequency_response.hpp"
-#include "robust/hinf_synthesis.hpp"
-#include "robust/state_balancing.hpp"
-#include "robust/peak_gain.hpp"
-#include "lti/stability.hpp"
-#include "test_systems.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/hinf_synthesis.hpp"
+#include "core/robust/state_balancing.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/lti/stability.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "robust/magnitude_fit.hpp"
-#include "robust/frequency_response.hpp"
-#include "lti/frequency_response.hpp"
-#include "lti/stability.hpp"
-#include "lti/transfer_function.hpp"
+#include "core/robust/magnitude_fit.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 

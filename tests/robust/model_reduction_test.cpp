@@ -1,9 +1,9 @@
-#include "robust/model_reduction.hpp"
-#include "robust/frequency_response.hpp"
-#include "robust/peak_gain.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/stability.hpp"
-#include "test_systems.hpp"
+#include "core/robust/model_reduction.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/stability.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "robust/mu_analysis.hpp"
-#include "test_systems.hpp"
+#include "core/robust/mu_analysis.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

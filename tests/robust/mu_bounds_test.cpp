@@ -1,8 +1,8 @@
-#include "robust/frequency_response.hpp"
-#include "robust/mu_lower_bound.hpp"
-#include "robust/mu_upper_bound.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/mu_lower_bound.hpp"
+#include "core/robust/mu_upper_bound.hpp"
 
-#include "test_systems.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

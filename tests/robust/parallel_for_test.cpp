@@ -1,8 +1,8 @@
-#include "robust/parallel_for.hpp"
-#include "robust/mu_analysis.hpp"
-#include "robust/mu_upper_bound.hpp"
-#include "robust/frequency_response.hpp"
-#include "test_systems.hpp"
+#include "core/robust/parallel_for.hpp"
+#include "core/robust/mu_analysis.hpp"
+#include "core/robust/mu_upper_bound.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

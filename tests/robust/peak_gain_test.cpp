@@ -1,7 +1,7 @@
-#include "robust/frequency_response.hpp"
-#include "robust/peak_gain.hpp"
-#include "robust/slicot.hpp"
-#include "test_systems.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/robust/slicot.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Small systems with known properties shared by the robust tests.
 #pragma once
 
-#include "lti/state_space.hpp"
+#include "core/lti/state_space.hpp"
 
 #include <random>
 #include <string>

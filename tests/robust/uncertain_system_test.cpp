@@ -1,10 +1,10 @@
-#include "robust/uncertain_system.hpp"
-#include "robust/frequency_response.hpp"
-#include "robust/peak_gain.hpp"
-#include "lti/interconnect.hpp"
-#include "lti/stability.hpp"
-#include "lti/sum_block.hpp"
-#include "test_systems.hpp"
+#include "core/robust/uncertain_system.hpp"
+#include "core/robust/frequency_response.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/sum_block.hpp"
+#include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,14 +2,14 @@
 add_executable(robust_problem_test generalized_plant_test.cpp hinf_design_test.cpp design_record_test.cpp)
 target_link_libraries(robust_problem_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_problem_test PRIVATE
-  ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf")
+  ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf")
 add_test(NAME robust_study.problem COMMAND robust_problem_test)
 
 # The sampled plants are closed with the H-infinity design and with the packed mu designs.
 add_executable(robust_sampling_test sampled_robustness_test.cpp dk_design_test.cpp full_scaling_peak_test.cpp)
 target_link_libraries(robust_sampling_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_sampling_test PRIVATE
-  ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
+  ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf"
   ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
 add_dependencies(robust_sampling_test robust_designs)
 add_test(NAME robust_study.sampling COMMAND robust_sampling_test)
@@ -19,7 +19,7 @@ if(TARGET avcosim_study_robust AND TARGET MixedMuReducedController_fmu)
   add_executable(robust_corners_test corners_cosimulation_test.cpp)
   target_link_libraries(robust_corners_test PRIVATE avcosim_study_robust GTest::gtest_main)
   target_compile_definitions(robust_corners_test PRIVATE
-    ROBUST_STUDY_URDF="${PROJECT_SOURCE_DIR}/fmu_plant/resources/robust_study.urdf"
+    ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf"
     ROBUST_DESIGNS_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs")
   add_dependencies(robust_corners_test HinfController_fmu MuController_fmu MixedMuController_fmu
                    MixedMuReducedController_fmu MuForceTermsController_fmu MixedMuForceTermsController_fmu

@@ -4,14 +4,14 @@
 // and below the open loop's RMS; where it is unstable, the co-simulation diverges too. The designs
 // that are meant to run on the plant unit (H-infinity, whose am3 gain is small, and those designed
 // on the accelerations as the plant unit measures them) must be stable at every corner.
-#include "lti/state_space_json.hpp"
-#include "robust/stability.hpp"
-#include "robust_loop_system.hpp"
-#include "robust_problem/disturbance_loop.hpp"
-#include "robust_problem/real_parameter.hpp"
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/series_window.hpp"
-#include "study_structure.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust/stability.hpp"
+#include "master/studies/robust/robust_loop_system.hpp"
+#include "core/robust_problem/disturbance_loop.hpp"
+#include "core/robust_problem/real_parameter.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/series_window.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,9 @@ TEST_P(CornerCosimulation, AgreesWithTheLinearLoop) {
     const RunRequest request{{std::nullopt, 100.0, 0.01}, Algorithm::Jacobi, {}, dir / "loop.csv"};
     const std::string where = std::string(controller.unit) + ": k = " + std::to_string(c.k) + ", b = " + std::to_string(c.b);
     const double abscissa = physicalLoopAbscissa(controller, c);
-    if (controller.runsOnThePlantUnit) EXPECT_LT(abscissa, 0.0) << where << ": the linear loop is unstable";
+    if (controller.runsOnThePlantUnit) {
+        EXPECT_LT(abscissa, 0.0) << where << ": the linear loop is unstable";
+    }
     if (abscissa > 0.0) {
         EXPECT_THROW(runRecorded(system, request), std::runtime_error) << where << ": unstable loop ran to the end";
     } else {

@@ -1,7 +1,7 @@
 // The robust designs' record: every figure and controller written reads back exactly (infinite
 // and NaN figures included), and a missing or malformed record is refused with the file named.
-#include "lti/state_space_json.hpp"
-#include "robust_problem/design_record.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust_problem/design_record.hpp"
 
 #include <gtest/gtest.h>
 

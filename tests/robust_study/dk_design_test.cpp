@@ -5,14 +5,14 @@
 // The record the study reads (designs.json) describes the packed controllers: the mu its DK logs
 // give for the chosen step is the mu recomputed here for the packed controller, and each
 // truncation has the order the record gives.
-#include "robust/hinf_synthesis.hpp"
-#include "robust/robust_margins.hpp"
-#include "lti/state_space_json.hpp"
-#include "robust_problem/analysis_grid.hpp"
-#include "robust_problem/design_record.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/uncertain_plant.hpp"
-#include "study_structure.hpp"
+#include "core/robust/hinf_synthesis.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust_problem/analysis_grid.hpp"
+#include "core/robust_problem/design_record.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // The robust-performance peak of the packed mixed-mu design with full scalings on the repeated k
 // and b: never above AB13MD's diagonal bound nor below the lower bound's peak (each perturbation
 // of the lower bound is one of the repeated structure), and on this loop clearly below AB13MD.
-#include "robust/robust_margins.hpp"
-#include "lti/state_space_json.hpp"
-#include "robust_problem/analysis_grid.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/uncertain_plant.hpp"
-#include "study_structure.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust_problem/analysis_grid.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 

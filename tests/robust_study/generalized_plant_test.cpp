@@ -1,15 +1,15 @@
 // The generalized plant of Annex A built from named blocks: its size and signals, every channel
 // against the product of the blocks' own frequency responses, the uncertainty channels, and the
 // real parameters pulled out as an LFT.
-#include "lti/frequency_response.hpp"
-#include "lti/interconnect.hpp"
-#include "model/linear_models.hpp"
-#include "robust_problem/cart_model.hpp"
-#include "robust_problem/first_order_weight.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/study_weights.hpp"
-#include "robust_problem/uncertain_plant.hpp"
-#include "study_structure.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/robust_problem/cart_model.hpp"
+#include "core/robust_problem/first_order_weight.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/study_weights.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 

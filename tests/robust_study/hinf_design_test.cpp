@@ -1,12 +1,12 @@
 // The nominal H-infinity design of the robust study: verified optimal gamma, stable closed loop,
 // norms recomputed two ways, and the controller as the LtiController reads it.
-#include "lti/interconnect.hpp"
-#include "lti/stability.hpp"
-#include "lti/state_space_json.hpp"
-#include "robust/peak_gain.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/hinf_design.hpp"
-#include "study_structure.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/stability.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/hinf_design.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 

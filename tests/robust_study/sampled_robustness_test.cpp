@@ -4,14 +4,14 @@
 // samples find them. The packed mu designs (built by avcosim-robust-design): every tied sample
 // stable on the model each was designed on, and the mixed robust-stability mu upper bound with
 // full scalings below 1 on the grid, which guarantees it.
-#include "lti/state_space_json.hpp"
-#include "robust/robust_margins.hpp"
-#include "robust_problem/analysis_grid.hpp"
-#include "robust_problem/generalized_plant.hpp"
-#include "robust_problem/hinf_design.hpp"
-#include "robust_problem/sampled_stability.hpp"
-#include "robust_problem/uncertain_plant.hpp"
-#include "study_structure.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust_problem/analysis_grid.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/hinf_design.hpp"
+#include "core/robust_problem/sampled_stability.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
+#include "tests/robust_study/study_structure.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,7 +70,9 @@ TEST_P(PackedMuDesign, IsRobustlyStableForTiedParameters) {
     EXPECT_EQ(s.stable, 1000) << design.name;
     const robust::MuAnalysis mu = robust::robustStability(loop, analysisGrid(loop.nominal(), 60));
     EXPECT_LE(mu.peakLower, mu.peakUpper * (1 + 1e-9));
-    if (design.diagonalBoundBelowOne) EXPECT_LT(mu.peakUpper, 1.0) << design.name << ": mixed mu of robust stability";
+    if (design.diagonalBoundBelowOne) {
+        EXPECT_LT(mu.peakUpper, 1.0) << design.name << ": mixed mu of robust stability";
+    }
     const robust::FullScalingPeak full = robust::robustStabilityFullScalings(loop, mu);
     EXPECT_LE(full.upper, mu.peakUpper);
     EXPECT_GE(full.upper, mu.peakLower * (1 - 1e-9));

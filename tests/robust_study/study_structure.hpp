@@ -1,7 +1,7 @@
 // The robust-study structure the tests build on (the URDF shipped with the plant unit).
 #pragma once
 
-#include "model/structure_loader.hpp"
+#include "core/plant/structure_loader.hpp"
 
 namespace avcosim::robust_problem::testing {
 

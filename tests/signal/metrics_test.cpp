@@ -1,4 +1,4 @@
-#include "signal/metrics.hpp"
+#include "core/signal/metrics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "signal/coloured_noise.hpp"
-#include "signal/gaussian_noise.hpp"
-#include "signal/metrics.hpp"
+#include "core/signal/coloured_noise.hpp"
+#include "core/signal/gaussian_noise.hpp"
+#include "core/signal/metrics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "signal/welch_psd.hpp"
+#include "core/signal/welch_psd.hpp"
 
-#include "signal/gaussian_noise.hpp"
+#include "core/signal/gaussian_noise.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,6 @@
 # Comparing the metrics.json of two runs of the studies (scripts/compare-study-metrics.sh runs
 # them): the comparison and its test, and the command that compares two results folders.
 add_library(avcosim_metrics_comparison STATIC metrics_comparison.cpp)
-target_include_directories(avcosim_metrics_comparison PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avcosim_metrics_comparison PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(avcosim-compare-metrics compare_study_metrics.cpp)

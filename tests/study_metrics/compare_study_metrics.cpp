@@ -2,7 +2,7 @@
 // AFTER/<study>/metrics.json for each named study (default: every study folder in BEFORE),
 // numbers to 1e-12 relative, timings left out. Prints one line per study and every difference;
 // exits 1 when a figure differs or a file is missing, 2 on bad arguments.
-#include "metrics_comparison.hpp"
+#include "tests/study_metrics/metrics_comparison.hpp"
 
 #include <filesystem>
 #include <fstream>

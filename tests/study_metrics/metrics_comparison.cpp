@@ -1,4 +1,4 @@
-#include "metrics_comparison.hpp"
+#include "tests/study_metrics/metrics_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

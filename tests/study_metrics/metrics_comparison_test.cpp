@@ -1,6 +1,6 @@
 // The comparison of two metrics.json files: it must find a changed figure, a missing or extra
 // key, a changed string, and leave the timings out.
-#include "metrics_comparison.hpp"
+#include "tests/study_metrics/metrics_comparison.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,16 +1,16 @@
-#include "studies/adaptive/adaptive_study.hpp"
+#include "master/studies/adaptive/adaptive_study.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/unit_support.hpp"
-#include "signal/welch_psd.hpp"
-#include "studies/adaptive/control_loops.hpp"
-#include "studies/adaptive/control_metrics.hpp"
-#include "studies/adaptive/rls_order_sweep.hpp"
-#include "studies/common/fir_response.hpp"
-#include "studies/common/path_identification.hpp"
-#include "studies/common/study_report.hpp"
-#include "studies/common/study_systems.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "core/signal/welch_psd.hpp"
+#include "master/studies/adaptive/control_loops.hpp"
+#include "master/studies/adaptive/control_metrics.hpp"
+#include "master/studies/adaptive/rls_order_sweep.hpp"
+#include "master/studies/common/fir_response.hpp"
+#include "master/studies/common/path_identification.hpp"
+#include "master/studies/common/study_report.hpp"
+#include "master/studies/common/study_systems.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,13 +1,13 @@
-#include "studies/adaptive/control_loops.hpp"
+#include "master/studies/adaptive/control_loops.hpp"
 
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/unit_support.hpp"
-#include "signal/gaussian_noise.hpp"
-#include "studies/common/fir_response.hpp"
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/study_systems.hpp"
-#include "system/ssd_writer.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "core/signal/gaussian_noise.hpp"
+#include "master/studies/common/fir_response.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/system/ssd_writer.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -8,7 +8,7 @@
 //    in the reference only for the controllers that compensate it (Annex C3; C1 has none).
 #pragma once
 
-#include "studies/common/control_cases.hpp"
+#include "master/studies/common/control_cases.hpp"
 
 #include <filesystem>
 #include <string>

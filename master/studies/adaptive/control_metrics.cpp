@@ -1,6 +1,6 @@
-#include "studies/adaptive/control_metrics.hpp"
+#include "master/studies/adaptive/control_metrics.hpp"
 
-#include "signal/metrics.hpp"
+#include "core/signal/metrics.hpp"
 
 #include <Eigen/Dense>
 

@@ -3,7 +3,7 @@
 // (least squares over the same data) as the yardstick.
 #pragma once
 
-#include "studies/common/series_window.hpp"
+#include "master/studies/common/series_window.hpp"
 
 #include <span>
 #include <vector>

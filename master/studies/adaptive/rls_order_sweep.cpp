@@ -1,8 +1,8 @@
-#include "studies/adaptive/rls_order_sweep.hpp"
+#include "master/studies/adaptive/rls_order_sweep.hpp"
 
-#include "adaptive/path_contribution.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "studies/common/fir_response.hpp"
+#include "core/adaptive/path_contribution.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "master/studies/common/fir_response.hpp"
 
 #include <algorithm>
 #include <ctime>

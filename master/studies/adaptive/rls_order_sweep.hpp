@@ -4,8 +4,8 @@
 // the sweep's best attenuation is chosen, so that the row pays for no taps that do not help.
 #pragma once
 
-#include "studies/common/control_cases.hpp"
-#include "studies/common/study_report.hpp"
+#include "master/studies/common/control_cases.hpp"
+#include "master/studies/common/study_report.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
-#include "studies/closed_loop/closed_loop_comparison.hpp"
+#include "master/studies/closed_loop/closed_loop_comparison.hpp"
 
-#include "recorder/csv_recorder.hpp"
-#include "studies/common/series_window.hpp"
+#include "master/recorder/csv_recorder.hpp"
+#include "master/studies/common/series_window.hpp"
 
 #include <array>
 #include <cmath>

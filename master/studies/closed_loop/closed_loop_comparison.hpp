@@ -2,8 +2,8 @@
 // driven by the same recorded disturbance.
 #pragma once
 
-#include "recorder/time_series_recorder.hpp"
-#include "studies/closed_loop/closed_loop_setup.hpp"
+#include "master/recorder/time_series_recorder.hpp"
+#include "master/studies/closed_loop/closed_loop_setup.hpp"
 
 #include <filesystem>
 

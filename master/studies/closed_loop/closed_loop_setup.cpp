@@ -1,16 +1,16 @@
-#include "studies/closed_loop/closed_loop_setup.hpp"
+#include "master/studies/closed_loop/closed_loop_setup.hpp"
 
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/plant_controller_loop.hpp"
-#include "studies/common/study_systems.hpp"
-#include "studies/common/unit_settings.hpp"
-#include "system/ssd_writer.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/plant_controller_loop.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/studies/common/unit_settings.hpp"
+#include "master/system/ssd_writer.hpp"
 
-#include "lti/interconnect.hpp"
-#include "lti/lqg.hpp"
-#include "lti/state_space_json.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/lti/lqg.hpp"
+#include "core/lti/state_space_json.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
 
 namespace avcosim::master {
 

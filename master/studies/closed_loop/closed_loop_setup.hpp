@@ -3,8 +3,8 @@
 // (monolithic) for comparison.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "system/system_description.hpp"
+#include "core/lti/state_space.hpp"
+#include "master/system/system_description.hpp"
 
 #include <filesystem>
 #include <span>

@@ -1,12 +1,12 @@
-#include "studies/closed_loop/closed_loop_study.hpp"
+#include "master/studies/closed_loop/closed_loop_study.hpp"
 
-#include "importer/fmu.hpp"
-#include "studies/closed_loop/closed_loop_comparison.hpp"
-#include "studies/closed_loop/closed_loop_setup.hpp"
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/series_window.hpp"
-#include "studies/common/study_report.hpp"
+#include "master/importer/fmu.hpp"
+#include "master/studies/closed_loop/closed_loop_comparison.hpp"
+#include "master/studies/closed_loop/closed_loop_setup.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/series_window.hpp"
+#include "master/studies/common/study_report.hpp"
 
 #include <array>
 #include <cmath>

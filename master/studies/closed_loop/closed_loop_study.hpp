@@ -3,7 +3,7 @@
 // monolithic solution of the same loop; plus how that gap shrinks with the step.
 #pragma once
 
-#include "studies/closed_loop/closed_loop_setup.hpp"
+#include "master/studies/closed_loop/closed_loop_setup.hpp"
 
 #include <filesystem>
 

@@ -18,4 +18,4 @@ target_link_libraries(avcosim_study_common PUBLIC avcosim_master avcosim_adaptiv
                       avcosim_lti nlohmann_json::nlohmann_json)
 target_compile_definitions(avcosim_study_common PRIVATE AVCOSIM_BUILD_FMU_DIR="${AVCOSIM_FMU_DIR}"
   AVCOSIM_BUILD_ROBUST_DESIGN_DIR="${PROJECT_BINARY_DIR}/fmu_controllers/robust_controllers/designs"
-  AVCOSIM_PLANT_RESOURCES="${PROJECT_SOURCE_DIR}/fmu_plant/resources")
+  AVCOSIM_PLANT_RESOURCES="${AVCOSIM_PLANT_RESOURCE_DIR}")

@@ -1,7 +1,7 @@
-#include "studies/common/control_cases.hpp"
+#include "master/studies/common/control_cases.hpp"
 
-#include "studies/common/study_systems.hpp"
-#include "studies/common/unit_settings.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/studies/common/unit_settings.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -4,13 +4,13 @@
 // run the same algorithm with the same options (one value of the core filter's options each).
 #pragma once
 
-#include "adaptive/feedback_fxlms.hpp"
-#include "adaptive/feedback_transform_domain_fxlms.hpp"
-#include "adaptive/fxlms.hpp"
-#include "adaptive/rls_feedforward.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "signal/multisine.hpp"
-#include "system/system_description.hpp"
+#include "core/adaptive/feedback_fxlms.hpp"
+#include "core/adaptive/feedback_transform_domain_fxlms.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/rls_feedforward.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "core/signal/multisine.hpp"
+#include "master/system/system_description.hpp"
 
 #include <string>
 #include <variant>

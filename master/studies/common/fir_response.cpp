@@ -1,4 +1,4 @@
-#include "studies/common/fir_response.hpp"
+#include "master/studies/common/fir_response.hpp"
 
 #include <cmath>
 #include <complex>

@@ -1,4 +1,4 @@
-#include "studies/common/fmu_locator.hpp"
+#include "master/studies/common/fmu_locator.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

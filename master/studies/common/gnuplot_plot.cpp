@@ -1,4 +1,4 @@
-#include "studies/common/gnuplot_plot.hpp"
+#include "master/studies/common/gnuplot_plot.hpp"
 
 #include <cstdlib>
 #include <fstream>

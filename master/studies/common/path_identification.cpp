@@ -1,12 +1,12 @@
-#include "studies/common/path_identification.hpp"
+#include "master/studies/common/path_identification.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/unit_support.hpp"
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/study_systems.hpp"
-#include "studies/common/unit_settings.hpp"
-#include "system/ssd_writer.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/studies/common/unit_settings.hpp"
+#include "master/system/ssd_writer.hpp"
 
 namespace avcosim::master {
 

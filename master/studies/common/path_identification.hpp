@@ -6,7 +6,7 @@
 // sample n-1, so estimate[k] is the response k samples after the input, as trueImpulseResponse.
 #pragma once
 
-#include "studies/common/plant_paths.hpp"
+#include "master/studies/common/plant_paths.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,4 +1,4 @@
-#include "studies/common/plant_controller_loop.hpp"
+#include "master/studies/common/plant_controller_loop.hpp"
 
 namespace avcosim::master {
 

@@ -2,7 +2,7 @@
 // -> controller y1 and y2, controller u1 -> plant u.
 #pragma once
 
-#include "system/system_description.hpp"
+#include "master/system/system_description.hpp"
 
 #include <vector>
 

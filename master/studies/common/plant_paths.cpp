@@ -1,10 +1,10 @@
-#include "studies/common/plant_paths.hpp"
+#include "master/studies/common/plant_paths.hpp"
 
-#include "adaptive/unit_support.hpp"
-#include "studies/common/fmu_locator.hpp"
-#include "lti/interconnect.hpp"
-#include "model/linear_models.hpp"
-#include "model/structure_loader.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "core/lti/interconnect.hpp"
+#include "core/plant/linear_models.hpp"
+#include "core/plant/structure_loader.hpp"
 
 #include <numeric>
 #include <stdexcept>

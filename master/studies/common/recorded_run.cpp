@@ -1,4 +1,4 @@
-#include "studies/common/recorded_run.hpp"
+#include "master/studies/common/recorded_run.hpp"
 
 #include <array>
 #include <chrono>

@@ -3,9 +3,9 @@
 // the master writes beside it is a product of the study, never read back.
 #pragma once
 
-#include "recorder/time_series_recorder.hpp"
-#include "stepping/run_requests.hpp"
-#include "system/system_description.hpp"
+#include "master/recorder/time_series_recorder.hpp"
+#include "master/stepping/run_requests.hpp"
+#include "master/system/system_description.hpp"
 
 namespace avcosim::master {
 

@@ -1,6 +1,6 @@
-#include "studies/common/series_window.hpp"
+#include "master/studies/common/series_window.hpp"
 
-#include "signal/metrics.hpp"
+#include "core/signal/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "studies/common/study_report.hpp"
+#include "master/studies/common/study_report.hpp"
 
 #include <cstdio>
 #include <fstream>

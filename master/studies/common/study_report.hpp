@@ -5,7 +5,7 @@
 // sections beside the figures. Each file is written once, by write().
 #pragma once
 
-#include "studies/common/gnuplot_plot.hpp"
+#include "master/studies/common/gnuplot_plot.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-#include "studies/common/study_systems.hpp"
+#include "master/studies/common/study_systems.hpp"
 
-#include "studies/common/fmu_locator.hpp"
+#include "master/studies/common/fmu_locator.hpp"
 
 namespace avcosim::master {
 

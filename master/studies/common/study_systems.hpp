@@ -3,8 +3,8 @@
 // and its disturbance's colouring.
 #pragma once
 
-#include "studies/common/unit_settings.hpp"
-#include "system/system_description.hpp"
+#include "master/studies/common/unit_settings.hpp"
+#include "master/system/system_description.hpp"
 
 #include <cstdint>
 #include <string>

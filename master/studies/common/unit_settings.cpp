@@ -1,4 +1,4 @@
-#include "studies/common/unit_settings.hpp"
+#include "master/studies/common/unit_settings.hpp"
 
 #include <stdexcept>
 

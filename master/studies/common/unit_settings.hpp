@@ -9,12 +9,12 @@
 // is refused, since the unit would silently run with another value.
 #pragma once
 
-#include "adaptive/fxlms.hpp"
-#include "adaptive/nlms.hpp"
-#include "adaptive/rls.hpp"
-#include "adaptive/transform_domain_fxlms.hpp"
-#include "signal/multisine.hpp"
-#include "system/system_description.hpp"
+#include "core/adaptive/fxlms.hpp"
+#include "core/adaptive/nlms.hpp"
+#include "core/adaptive/rls.hpp"
+#include "core/adaptive/transform_domain_fxlms.hpp"
+#include "core/signal/multisine.hpp"
+#include "master/system/system_description.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,4 @@
 # Study "comparison" (thesis ch. 6): best robust vs best adaptive controller on the wide-band plant.
-if(NOT TARGET avcosim_comparison_design)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/core/comparison_design ${CMAKE_BINARY_DIR}/core/comparison_design)
-endif()
 add_library(avcosim_study_comparison STATIC
   disturbance_cases.cpp
   compared_controllers.cpp

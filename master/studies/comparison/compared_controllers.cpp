@@ -1,7 +1,7 @@
-#include "studies/comparison/compared_controllers.hpp"
+#include "master/studies/comparison/compared_controllers.hpp"
 
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/unit_settings.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/unit_settings.hpp"
 
 #include <algorithm>
 #include <stdexcept>

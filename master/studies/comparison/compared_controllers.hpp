@@ -7,8 +7,8 @@
 //    the adaptive study's settings for that controller.
 #pragma once
 
-#include "studies/common/control_cases.hpp"
-#include "system/system_description.hpp"
+#include "master/studies/common/control_cases.hpp"
+#include "master/system/system_description.hpp"
 
 #include <string>
 #include <utility>

@@ -1,9 +1,9 @@
-#include "studies/comparison/comparison_run.hpp"
+#include "master/studies/comparison/comparison_run.hpp"
 
-#include "adaptive/unit_support.hpp"
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/study_systems.hpp"
-#include "system/ssd_writer.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/system/ssd_writer.hpp"
 
 #include <stdexcept>
 

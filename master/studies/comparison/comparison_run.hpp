@@ -6,8 +6,8 @@
 // noise sequences, so that open and closed residuals differ by the control alone.
 #pragma once
 
-#include "studies/comparison/compared_controllers.hpp"
-#include "studies/comparison/disturbance_cases.hpp"
+#include "master/studies/comparison/compared_controllers.hpp"
+#include "master/studies/comparison/disturbance_cases.hpp"
 
 #include <filesystem>
 #include <string>

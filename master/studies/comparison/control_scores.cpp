@@ -1,6 +1,6 @@
-#include "studies/comparison/control_scores.hpp"
+#include "master/studies/comparison/control_scores.hpp"
 
-#include "signal/metrics.hpp"
+#include "core/signal/metrics.hpp"
 
 namespace avcosim::master::comparison {
 

@@ -2,8 +2,8 @@
 // over one steady-state window: residual variance of am2 both ways, attenuation, control effort.
 #pragma once
 
-#include "studies/common/series_window.hpp"
-#include "studies/comparison/comparison_run.hpp"
+#include "master/studies/common/series_window.hpp"
+#include "master/studies/comparison/comparison_run.hpp"
 
 namespace avcosim::master::comparison {
 

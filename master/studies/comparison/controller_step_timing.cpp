@@ -1,7 +1,7 @@
-#include "studies/comparison/controller_step_timing.hpp"
+#include "master/studies/comparison/controller_step_timing.hpp"
 
-#include "lti/held_input_stepper.hpp"
-#include "stepping/loaded_component.hpp"
+#include "core/lti/held_input_stepper.hpp"
+#include "master/stepping/loaded_component.hpp"
 
 #include <algorithm>
 #include <array>

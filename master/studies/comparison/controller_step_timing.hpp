@@ -8,10 +8,10 @@
 // the largest deviation is returned so that a replay that timed something else shows.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "studies/common/control_cases.hpp"
-#include "studies/comparison/compared_controllers.hpp"
-#include "studies/comparison/comparison_run.hpp"
+#include "core/lti/state_space.hpp"
+#include "master/studies/common/control_cases.hpp"
+#include "master/studies/comparison/compared_controllers.hpp"
+#include "master/studies/comparison/comparison_run.hpp"
 
 namespace avcosim::master::comparison {
 

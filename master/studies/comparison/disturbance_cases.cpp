@@ -1,6 +1,6 @@
-#include "studies/comparison/disturbance_cases.hpp"
+#include "master/studies/comparison/disturbance_cases.hpp"
 
-#include "studies/common/study_systems.hpp"
+#include "master/studies/common/study_systems.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -6,8 +6,8 @@
 //    that the force RMS equals the multisine's.
 #pragma once
 
-#include "signal/multisine.hpp"
-#include "system/system_description.hpp"
+#include "core/signal/multisine.hpp"
+#include "master/system/system_description.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,13 +1,13 @@
-#include "studies/identification/identification_study.hpp"
+#include "master/studies/identification/identification_study.hpp"
 
-#include "adaptive/fir_file.hpp"
-#include "adaptive/misalignment.hpp"
-#include "adaptive/unit_support.hpp"
-#include "signal/metrics.hpp"
-#include "studies/common/fir_response.hpp"
-#include "studies/common/path_identification.hpp"
-#include "studies/common/plant_paths.hpp"
-#include "studies/common/study_report.hpp"
+#include "core/adaptive/fir_file.hpp"
+#include "core/adaptive/misalignment.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
+#include "core/signal/metrics.hpp"
+#include "master/studies/common/fir_response.hpp"
+#include "master/studies/common/path_identification.hpp"
+#include "master/studies/common/plant_paths.hpp"
+#include "master/studies/common/study_report.hpp"
 
 #include <array>
 #include <cmath>
@@ -143,7 +143,7 @@ void describe(StudyReport& report, const std::string& energyTable) {
         "Annex B: 0.3 for the secondary path, 0.6 for the others; regularisation 1e-6. The disturbance force enters "
         "the plant directly: the study's colouring filter 8/(s+10) belongs to the disturbance source, not to these paths.");
     report.addParagraph(
-        "True responses: the plant model (core/lti, fmu_plant/model) discretised exactly at 1600 Hz (ZOH), 6400 taps "
+        "True responses: the plant model (core/lti, core/plant) discretised exactly at 1600 Hz (ZOH), 6400 taps "
         "(`<path>_true.json`, truncated copies `<path>_true_L<n>.json`); h[k] is the response k samples after a unit input held over one sample, as "
         "the plant unit reports its outputs at the end of each step: h[0] = 0, and the direct term of d -> am1 (the "
         "force on cart 1 itself, 1/m1) shows in h[1]. Under Jacobi stepping the identifier pairs the response read at "

@@ -8,5 +8,4 @@ add_library(avcosim_study_robust STATIC
   robust_report.cpp
   bode_comparison.cpp
   robust_study.cpp)
-target_include_directories(avcosim_study_robust PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(avcosim_study_robust PUBLIC avcosim_study_common avcosim_robust_problem)

@@ -1,8 +1,8 @@
-#include "bode_comparison.hpp"
+#include "master/studies/robust/bode_comparison.hpp"
 
-#include "studies/common/gnuplot_plot.hpp"
-#include "lti/frequency_response.hpp"
-#include "robust_problem/disturbance_loop.hpp"
+#include "master/studies/common/gnuplot_plot.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/robust_problem/disturbance_loop.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -2,8 +2,8 @@
 // controller (the study's design model), as one CSV in dB and one plot per output.
 #pragma once
 
-#include "model/structure.hpp"
-#include "robust_problem/robust_designs.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust_problem/robust_designs.hpp"
 
 #include <filesystem>
 #include <string>

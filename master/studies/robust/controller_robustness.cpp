@@ -1,8 +1,8 @@
-#include "controller_robustness.hpp"
+#include "master/studies/robust/controller_robustness.hpp"
 
-#include "robust/peak_gain.hpp"
-#include "robust/robust_margins.hpp"
-#include "robust_problem/generalized_plant.hpp"
+#include "core/robust/peak_gain.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -3,11 +3,11 @@
 // and four dampers independent (mu and sampled plants), and the worst case over the set.
 #pragma once
 
-#include "robust/mu_analysis.hpp"
-#include "robust/robust_margins.hpp"
-#include "robust/uncertain_system.hpp"
-#include "robust/worst_case.hpp"
-#include "robust_problem/sampled_stability.hpp"
+#include "core/robust/mu_analysis.hpp"
+#include "core/robust/robust_margins.hpp"
+#include "core/robust/uncertain_system.hpp"
+#include "core/robust/worst_case.hpp"
+#include "core/robust_problem/sampled_stability.hpp"
 
 #include <filesystem>
 #include <vector>

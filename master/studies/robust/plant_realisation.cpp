@@ -1,8 +1,8 @@
-#include "plant_realisation.hpp"
+#include "master/studies/robust/plant_realisation.hpp"
 
-#include "lti/frequency_response.hpp"
-#include "robust_problem/study_weights.hpp"
-#include "robust_problem/uncertain_plant.hpp"
+#include "core/lti/frequency_response.hpp"
+#include "core/robust_problem/study_weights.hpp"
+#include "core/robust_problem/uncertain_plant.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -8,7 +8,7 @@
 // which a positive gain g and pole p exist; away from w* the realised multiplier differs.
 #pragma once
 
-#include "robust/worst_case.hpp"
+#include "core/robust/worst_case.hpp"
 
 #include <complex>
 #include <string>

@@ -1,8 +1,8 @@
-#include "robust_cosimulation.hpp"
+#include "master/studies/robust/robust_cosimulation.hpp"
 
-#include "studies/common/recorded_run.hpp"
-#include "studies/common/series_window.hpp"
-#include "system/ssd_writer.hpp"
+#include "master/studies/common/recorded_run.hpp"
+#include "master/studies/common/series_window.hpp"
+#include "master/system/ssd_writer.hpp"
 
 #include <cstdio>
 #include <limits>

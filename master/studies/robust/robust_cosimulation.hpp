@@ -3,7 +3,7 @@
 // whether the run diverged.
 #pragma once
 
-#include "robust_loop_system.hpp"
+#include "master/studies/robust/robust_loop_system.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,10 +1,10 @@
-#include "robust_loop_system.hpp"
+#include "master/studies/robust/robust_loop_system.hpp"
 
-#include "studies/common/fmu_locator.hpp"
-#include "studies/common/plant_controller_loop.hpp"
-#include "studies/common/study_systems.hpp"
-#include "studies/common/unit_settings.hpp"
-#include "system/ssd_writer.hpp"
+#include "master/studies/common/fmu_locator.hpp"
+#include "master/studies/common/plant_controller_loop.hpp"
+#include "master/studies/common/study_systems.hpp"
+#include "master/studies/common/unit_settings.hpp"
+#include "master/system/ssd_writer.hpp"
 
 namespace avcosim::master {
 

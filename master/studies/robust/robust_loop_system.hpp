@@ -3,8 +3,8 @@
 // a controller unit measuring am2, am3 and driving u.
 #pragma once
 
-#include "plant_realisation.hpp"
-#include "system/system_description.hpp"
+#include "master/studies/robust/plant_realisation.hpp"
+#include "master/system/system_description.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -1,6 +1,6 @@
-#include "robust_metrics.hpp"
+#include "master/studies/robust/robust_metrics.hpp"
 
-#include "robust_problem/generalized_plant.hpp"
+#include "core/robust_problem/generalized_plant.hpp"
 
 #include <algorithm>
 

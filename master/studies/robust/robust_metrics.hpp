@@ -3,10 +3,10 @@
 // worst case realised as a plant and its co-simulated RMS figures.
 #pragma once
 
-#include "controller_robustness.hpp"
-#include "plant_realisation.hpp"
-#include "robust_cosimulation.hpp"
-#include "robust_problem/robust_designs.hpp"
+#include "master/studies/robust/controller_robustness.hpp"
+#include "master/studies/robust/plant_realisation.hpp"
+#include "master/studies/robust/robust_cosimulation.hpp"
+#include "core/robust_problem/robust_designs.hpp"
 
 #include <nlohmann/json.hpp>
 

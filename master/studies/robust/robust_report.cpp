@@ -1,7 +1,7 @@
-#include "robust_report.hpp"
+#include "master/studies/robust/robust_report.hpp"
 
-#include "bode_comparison.hpp"
-#include "robust_cosimulation.hpp"
+#include "master/studies/robust/bode_comparison.hpp"
+#include "master/studies/robust/robust_cosimulation.hpp"
 
 #include <cstdio>
 #include <tuple>

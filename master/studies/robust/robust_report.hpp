@@ -3,11 +3,11 @@
 // plots of mu, the Bode magnitudes, the reduction curves and the time histories.
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
-#include "robust/uncertain_system.hpp"
-#include "robust_problem/robust_designs.hpp"
-#include "studies/common/study_report.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
+#include "core/robust/uncertain_system.hpp"
+#include "core/robust_problem/robust_designs.hpp"
+#include "master/studies/common/study_report.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 /* Dahlquist's test equation with an input: der(x) = -k*x + u, x(0) = 1. Co-Simulation steps
  * integrate it with solver.substeps classic Runge-Kutta steps per communication step. */
-#include "foreign_model.h"
+#include "tests/foreign_fmu/units/foreign_model.h"
 
 enum { vrTime, vrX, vrDerX, vrK, vrU };  /* Real */
 enum { vrSubsteps };                       /* Integer */

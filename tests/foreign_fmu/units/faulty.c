@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <unistd.h>
 
-#include "foreign_model.h"
+#include "tests/foreign_fmu/units/foreign_model.h"
 
 enum { vrTime, vrFaultTime, vrY };  /* Real */
 enum { vrFault };                   /* Integer (Enumeration FaultKind) */

@@ -10,9 +10,9 @@
 #include <string.h>
 
 #define AVCOSIM_FMI2_EXPORT
-#include "avcosim/fmi/fmi2_abi.h"
+#include "fmi/fmi2_abi.h"
 
-#include "foreign_model.h"
+#include "tests/foreign_fmu/units/foreign_model.h"
 
 #define EXPORT __attribute__((visibility("default")))
 

@@ -8,7 +8,7 @@
 
 #include <stddef.h>
 
-#include "avcosim/fmi/fmi2_abi.h"
+#include "fmi/fmi2_abi.h"
 
 #define FOREIGN_MAX_VARIABLES 16
 

@@ -3,7 +3,7 @@
  * input straight through (direct feedthrough). */
 #include <math.h>
 
-#include "foreign_model.h"
+#include "tests/foreign_fmu/units/foreign_model.h"
 
 enum { vrTime, vrPeriod, vrOffsetU, vrLevel1, vrHeight, vrNextTick };  /* Real */
 enum { vrCounter, vrDirection };                                      /* Integer, Enumeration */

@@ -1,4 +1,4 @@
-#include "model/structure.hpp"
+#include "core/plant/structure.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "model/plant_dynamics.hpp"
+#include "core/plant/plant_dynamics.hpp"
 
 #include <algorithm>
 

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "avcosim/fmi/call_state.hpp"
-#include "avcosim/fmi/unit.hpp"
+#include "fmi/call_state.hpp"
+#include "fmi/unit.hpp"
 
 namespace avcosim::fmi {
 

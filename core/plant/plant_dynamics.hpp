@@ -3,7 +3,7 @@
 // x1..xn, v1..vn, fa.
 #pragma once
 
-#include "model/structure.hpp"
+#include "core/plant/structure.hpp"
 
 #include <cstddef>
 #include <span>

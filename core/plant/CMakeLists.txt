@@ -5,7 +5,6 @@ add_library(avcosim_plant_model STATIC
   structure_loader.cpp
   linear_models.cpp
   plant_dynamics.cpp)
-target_include_directories(avcosim_plant_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avcosim_plant_model
   PUBLIC avcosim_lti
   PRIVATE avcosim_urdfdom tinyxml2::tinyxml2)

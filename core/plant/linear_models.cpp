@@ -1,4 +1,4 @@
-#include "model/linear_models.hpp"
+#include "core/plant/linear_models.hpp"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "model/structure_loader.hpp"
+#include "core/plant/structure_loader.hpp"
 
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>

@@ -2,7 +2,7 @@
 // prismatic joints), tinyxml2 the project's avcosim:structure extension in the same file.
 #pragma once
 
-#include "model/structure.hpp"
+#include "core/plant/structure.hpp"
 
 #include <filesystem>
 #include <stdexcept>

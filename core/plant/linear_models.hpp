@@ -1,8 +1,8 @@
 // The structure's linear state-space models, as the study writes them (Annex A).
 #pragma once
 
-#include "lti/state_space.hpp"
-#include "model/structure.hpp"
+#include "core/lti/state_space.hpp"
+#include "core/plant/structure.hpp"
 
 namespace avcosim::plant {
 
