@@ -29,7 +29,8 @@ forbid master 'fmu_plant/|fmu_controllers/|fmi/src/|fmi/unit|tests/|bench/' \
 
 # Every quoted include names an existing file by its path from the project root.
 while IFS=: read -r file line text; do
-  inc=$(sed -E 's/^\s*#\s*include\s+"([^"]+)".*/\1/' <<<"$text")
+  inc=${text#*\"}
+  inc=${inc%%\"*}
   if [ ! -f "$inc" ]; then
     echo "layering: $file:$line: #include \"$inc\" is not a path from the project root"
     failed=1
