@@ -4,7 +4,8 @@
 // A DK iteration that stops at its first D-K step packs that step-0 controller and fails here.
 // The record the study reads (designs.json) describes the packed controllers: the mu its DK logs
 // give for the chosen step is the mu recomputed here for the packed controller, and each
-// truncation has the order the record gives.
+// truncation has the order the record gives. Every packed mixed design has robust-performance
+// mixed mu below 1.
 #include "core/robust/hinf_synthesis.hpp"
 #include "core/robust/robust_margins.hpp"
 #include "core/lti/state_space_json.hpp"
@@ -80,6 +81,35 @@ TEST(PackedDesignRecord, DescribesThePackedControllers) {
         }
     }
 }
+
+// Each packed mixed design (D-G-K on Annex A's model, D-K weighted towards mixed mu on the
+// accelerations with force terms, and the truncation of each) has robust-performance mixed mu
+// below 1 by the bound it was chosen by: AB13MD's upper bound, k and b as real scalars, on the
+// analysis grid, on the model it was designed on.
+struct PackedMixedDesign {
+    const char* key;
+    AccelerationModel model;
+};
+
+class PackedMixedMuDesign : public ::testing::TestWithParam<PackedMixedDesign> {};
+
+TEST_P(PackedMixedMuDesign, HasRobustPerformanceMixedMuBelowOne) {
+    const PackedMixedDesign design = GetParam();
+    const robust::UncertainSystem plant =
+        uncertainGeneralizedPlant(robustStudyStructure(), studyParameters(), SensorNoise::Independent, design.model);
+    const lti::StateSpace K = lti::readStateSpaceJson(std::string(ROBUST_DESIGNS_DIR) + "/" + design.key + ".json");
+    const robust::UncertainSystem loop = plant.closeLoop(K, kMeasurements, kControls);
+    const robust::MuAnalysis mu =
+        robust::robustPerformance(loop, analysisGrid(generalizedPlant(robustStudyStructure())), robust::RealParameters::AsReal, false);
+    EXPECT_LE(mu.peakLower, mu.peakUpper * (1 + 1e-9));
+    EXPECT_LT(mu.peakUpper, 1.0) << design.key << ": robust performance mixed mu (AB13MD) at " << mu.peakUpperFrequency << " rad/s";
+}
+
+INSTANTIATE_TEST_SUITE_P(Designs, PackedMixedMuDesign,
+                         ::testing::Values(PackedMixedDesign{"mu_mixed", AccelerationModel::Study},
+                                           PackedMixedDesign{"reduced", AccelerationModel::Study},
+                                           PackedMixedDesign{"mu_mixed_force_terms", AccelerationModel::WithForceTerms},
+                                           PackedMixedDesign{"reduced_force_terms", AccelerationModel::WithForceTerms}));
 
 }  // namespace
 }  // namespace avcosim::robust_problem
