@@ -1,5 +1,6 @@
 # The robust study's design problem, designs and their units.
-add_executable(robust_problem_test generalized_plant_test.cpp hinf_design_test.cpp design_record_test.cpp)
+add_executable(robust_problem_test generalized_plant_test.cpp study_weights_test.cpp hinf_design_test.cpp
+                                   design_record_test.cpp)
 target_link_libraries(robust_problem_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_problem_test PRIVATE
   ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf")
