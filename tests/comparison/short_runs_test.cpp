@@ -1,5 +1,5 @@
-// One short co-simulated run of each controller through the packed units: bounded, and the
-// residual smaller than open loop with the same disturbance and sensor noise.
+// Short co-simulated runs of each controller through the packed units: bounded, the residual
+// smaller than open loop with the same disturbance and sensor noise, and the study's verdict.
 #include "core/adaptive/fir_file.hpp"
 #include "core/comparison_design/wideband_hinf_design.hpp"
 #include "core/lti/state_space_json.hpp"
@@ -56,6 +56,13 @@ protected:
         EXPECT_GT(s.commandRms, 0.0);
     }
 
+    // The plant path's exact 1600 Hz impulse response (2400 taps) as a FIR file, as the study gives it.
+    std::string exactPathFile(const std::string& key) const {
+        const auto file = folder_ / (key + ".json");
+        adaptive::writeFirFile(file, {master::trueImpulseResponse(master::plantPath(key), 2400), 1600.0});
+        return file.string();
+    }
+
     std::filesystem::path folder_;
 };
 
@@ -69,13 +76,33 @@ TEST_F(ShortRuns, RobustControllerAttenuatesColouredNoise) {
 }
 
 TEST_F(ShortRuns, AdaptiveControllerAttenuatesTheMultisine) {
-    const auto write = [&](const std::string& key) {
-        const auto file = folder_ / (key + ".json");
-        adaptive::writeFirFile(file, {master::trueImpulseResponse(master::plantPath(key), 2400),
-                                      1600.0});
-        return file.string();
+    expectAttenuates(periodicDisturbance(1), adaptiveController(exactPathFile("secondary"), exactPathFile("coupling"), 0.0),
+                     6.0);
+}
+
+// The comparison's verdict, as the study states it (adaptive wins on periodic, robust on
+// non-periodic disturbances), on short runs of draws the study's report does not use. Measured
+// margins: periodic, adaptive 27.1 dB against robust 9.7 dB; coloured noise, robust 13.1 dB
+// against adaptive 8.8 dB.
+TEST_F(ShortRuns, AdaptiveWinsOnPeriodicAndRobustOnColouredNoise) {
+    const auto design = comparison_design::designWidebandHinf(plant::loadStructure(ADAPTIVE_STUDY_URDF));
+    const auto controllerFile = folder_ / "controller.json";
+    lti::writeStateSpaceJson(design.controller, controllerFile);
+    const ComparedController robust = robustController(controllerFile.string(), 0.0);
+    const ComparedController adaptive = adaptiveController(exactPathFile("secondary"), exactPathFile("coupling"), 0.0);
+    const auto attenuation = [&](const DisturbanceCase& disturbance, const ComparedController& controller) {
+        const RunRecord open = runComparison(folder_, "open", disturbance, nullptr, kStop, 3);
+        const RunRecord closed = runComparison(folder_, "closed", disturbance, &controller, kStop, 3);
+        return scoreAgainstOpen(open, closed, kWindow, 1600.0).attenuationDb;
     };
-    expectAttenuates(periodicDisturbance(1), adaptiveController(write("secondary"), write("coupling"), 0.0), 6.0);
+    const DisturbanceCase periodic = periodicDisturbance(3);
+    const DisturbanceCase coloured = nonPeriodicDisturbance(4, periodic.forceRms, 1.0 / 1600.0);
+    const double periodicRobust = attenuation(periodic, robust), periodicAdaptive = attenuation(periodic, adaptive);
+    const double colouredRobust = attenuation(coloured, robust), colouredAdaptive = attenuation(coloured, adaptive);
+    EXPECT_GT(periodicAdaptive, periodicRobust) << "periodic: adaptive " << periodicAdaptive << " dB, robust "
+                                                << periodicRobust << " dB";
+    EXPECT_GT(colouredRobust, colouredAdaptive) << "coloured noise: robust " << colouredRobust << " dB, adaptive "
+                                                << colouredAdaptive << " dB";
 }
 
 TEST(Disturbances, ColouredNoiseStdGivesTheRequestedForceRms) {
