@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <optional>
 #include <stdexcept>
 
@@ -140,16 +141,27 @@ StateSpace stateSpaceFromJson(const nlohmann::json& document, const std::string&
     return sys;
 }
 
-StateSpace readStateSpaceJson(const std::filesystem::path& file) {
-    std::ifstream in(file);
+std::string readStateSpaceText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
     if (!in) throw std::runtime_error(file.string() + ": cannot open the state-space file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw std::runtime_error(file.string() + ": cannot read the state-space file");
+    return std::move(text).str();
+}
+
+StateSpace parseStateSpaceJson(std::string_view text, const std::string& source) {
     nlohmann::json document;
     try {
-        document = nlohmann::json::parse(in);
+        document = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
-        fail(file.string(), std::string("not valid JSON: ") + e.what());
+        fail(source, std::string("not valid JSON: ") + e.what());
     }
-    return stateSpaceFromJson(document, file.string());
+    return stateSpaceFromJson(document, source);
+}
+
+StateSpace readStateSpaceJson(const std::filesystem::path& file) {
+    return parseStateSpaceJson(readStateSpaceText(file), file.string());
 }
 
 nlohmann::json stateSpaceToJson(const StateSpace& system) {

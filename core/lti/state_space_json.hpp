@@ -15,13 +15,18 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace avcosim::lti {
 
 // Throws std::invalid_argument naming the source, the matrix and the sizes for malformed data,
 // std::runtime_error when the file cannot be read.
 StateSpace readStateSpaceJson(const std::filesystem::path& file);
+// The text of such a file; source names it in messages.
+StateSpace parseStateSpaceJson(std::string_view text, const std::string& source);
 StateSpace stateSpaceFromJson(const nlohmann::json& document, const std::string& source);
+// The whole content of a file; throws std::runtime_error when it cannot be read.
+std::string readStateSpaceText(const std::filesystem::path& file);
 
 // Writes every entry with the shortest decimal form that reads back to the same double, so a
 // write/read round trip is exact. Throws for an invalid or non-finite system.

@@ -4,7 +4,8 @@
 #                        RESOURCES <files...> [RESOURCE_DEPENDS <targets...>])
 # packs one more FMU from the same sources, with its own identity, model description
 # (modelDescription/<ModelIdentifier>.xml) and default controllerFile among its RESOURCES.
-set(LTI_CONTROLLER_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/lti_controller.cpp CACHE INTERNAL "")
+set(LTI_CONTROLLER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lti_controller.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/shared_controller_models.cpp CACHE INTERNAL "")
 
 function(add_lti_controller_fmu id)
   cmake_parse_arguments(C "" "GUID;DESCRIPTION;CONTROLLER_FILE" "RESOURCES;RESOURCE_DEPENDS" ${ARGN})
@@ -14,7 +15,7 @@ function(add_lti_controller_fmu id)
     endif()
   endforeach()
   add_fmu(${id}
-    SOURCES ${LTI_CONTROLLER_SOURCE}
+    SOURCES ${LTI_CONTROLLER_SOURCES}
     MODEL_DESCRIPTION ${PROJECT_SOURCE_DIR}/modelDescription/${id}.xml
     LIBRARIES avcosim_lti
     RESOURCES ${C_RESOURCES}

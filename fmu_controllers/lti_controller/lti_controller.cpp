@@ -12,7 +12,7 @@
 // default controllerFile, shipped in its resources).
 #include "fmi/unit.hpp"
 #include "core/lti/held_input_stepper.hpp"
-#include "core/lti/state_space_json.hpp"
+#include "fmu_controllers/lti_controller/shared_controller_models.hpp"
 
 #include <array>
 #include <cmath>
@@ -51,14 +51,15 @@ public:
 
     void initialize(const fmi::Context& context, double startTime) override {
         if (controllerFile_.empty()) throw fmi::UnitError(kUnitName + ": parameter controllerFile is empty");
-        lti::StateSpace system;
+        std::shared_ptr<const lti::StateSpace> model;
         std::filesystem::path file;
         try {
             file = context.resourceFile(controllerFile_);
-            system = lti::readStateSpaceJson(file);
+            model = sharedControllerModel(file);
         } catch (const std::exception& e) {
             throw fmi::UnitError(kUnitName + ": controllerFile '" + controllerFile_ + "': " + e.what());
         }
+        const lti::StateSpace& system = *model;
         if (system.inputCount() > static_cast<Eigen::Index>(kMaxInputs) ||
             system.outputCount() > static_cast<Eigen::Index>(kMaxOutputs))
             throw fmi::UnitError(kUnitName + ": controllerFile '" + controllerFile_ + "' has " +
@@ -69,7 +70,8 @@ public:
                                          (system.isDiscrete() ? "discrete, sample time " + std::to_string(system.sampleTime) + " s"
                                                               : std::string("continuous")));
         nStates_ = static_cast<int>(system.states());
-        stepper_.emplace(std::move(system));
+        stepper_.emplace(model);
+        model_ = std::move(model);
         time_ = startTime;
         u_.fill(0.0);
         computeOutputs();
@@ -85,7 +87,8 @@ public:
 
     void doStep(double t, double h) override {
         try {
-            stepper_->prepare(h);  // recomputes the exact map only when h changes
+            // The exact map changes only with h; instances of the same controller share it.
+            if (!stepper_->isPreparedFor(h)) stepper_->prepare(sharedStepMap(model_, h));
         } catch (const std::invalid_argument& e) {
             throw fmi::UnitError(kUnitName + ": " + e.what());
         }
@@ -122,6 +125,7 @@ private:
     std::string controllerFile_ = AVCOSIM_CONTROLLER_FILE;
     double enableTime_ = 0.0;
     int nStates_ = 0;
+    std::shared_ptr<const lti::StateSpace> model_;
     std::optional<lti::HeldInputStepper> stepper_;
     double time_ = 0.0;
 };

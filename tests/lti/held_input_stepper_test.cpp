@@ -33,9 +33,28 @@ TEST(HeldInputStepper, DiscreteStepsOfSeveralSamplesEqualSingleSamples) {
         triple.advance(u);
         ASSERT_LT((single.state() - triple.state()).norm(), 1e-12 * (1.0 + single.state().norm()));
     }
-    EXPECT_EQ(triple.samplesPerStep(0.3), 3);
+    EXPECT_EQ(samplesPerStep(sys, 0.3), 3);
     EXPECT_THROW(triple.prepare(0.25), std::invalid_argument);
     EXPECT_THROW(triple.prepare(0.05), std::invalid_argument);
+}
+
+TEST(HeldInputStepper, SharedModelAndMapStepAsItsOwn) {
+    const auto sys = std::make_shared<const StateSpace>(tf({2, 1}, {1, 0.4, 9}));
+    HeldInputStepper own(*sys), shared(sys);
+    own.prepare(0.05);
+    EXPECT_FALSE(shared.isPreparedFor(0.05));
+    shared.prepare(std::make_shared<const HeldInputMap>(heldInputMap(*sys, 0.05)));
+    EXPECT_TRUE(shared.isPreparedFor(0.05 * (1 + 1e-14)));
+    EXPECT_FALSE(shared.isPreparedFor(0.06));
+    const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
+    for (int k = 0; k < 20; ++k) {
+        own.advance(u);
+        shared.advance(u);
+    }
+    EXPECT_EQ(own.state(), shared.state());
+    const auto other = std::make_shared<const HeldInputMap>(heldInputMap(tf({1}, {1, 1}), 0.05));
+    EXPECT_THROW(shared.prepare(other), std::invalid_argument);
+    EXPECT_THROW(heldInputMap(*sys, -0.05), std::invalid_argument);
 }
 
 TEST(HeldInputStepper, RejectsAStateOfTheWrongSize) {

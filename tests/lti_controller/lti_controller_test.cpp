@@ -102,6 +102,25 @@ TEST(LtiController, ContinuousFirstOrderStepResponseIsExactAtCommunicationPoints
     }
 }
 
+// Instances share what they read and discretise; a file rewritten in place, at once and with
+// the same size, is still read again.
+TEST(LtiController, ARewrittenControllerFileIsReadAgain) {
+    lti::StateSpace gain;
+    gain.D = Eigen::MatrixXd::Constant(1, 1, 2.0);
+    gain.A.resize(0, 0);
+    gain.B.resize(0, 1);
+    gain.C.resize(1, 0);
+    const auto file = writeSystem("rewritten", gain);
+    for (const double k : {2.0, 3.0, 2.0}) {
+        gain.D(0, 0) = k;
+        lti::writeStateSpaceJson(gain, file);
+        Instance instance = start(file);
+        set(instance, "y1", 1.0);
+        instance.doStep(0.0, 1e-3);
+        EXPECT_EQ(get(instance, "u1"), k);
+    }
+}
+
 TEST(LtiController, DiscreteDesignRunsWholeSamplesPerStep) {
     // x[k+1] = 0.5 x[k] + y, u = x: a unit step gives u[k] = 2 (1 - 0.5^k).
     const double Ts = 0.01;
