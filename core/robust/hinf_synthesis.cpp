@@ -102,6 +102,54 @@ struct Verified {
     double bySweep = 0.0;
 };
 
+// Confirms AB13DD's norm of v's closed loop by a frequency sweep (kept in v.bySweep).
+bool sweepConfirms(Verified& v, double gamma, double normTolerance) {
+    v.bySweep = peakGainBySweep(v.closedLoop).gain;
+    return v.bySweep <= gamma * (1.0 + normTolerance);
+}
+
+struct Search {
+    double lower = 0.0, upper = 0.0;  // not achieved (or 0), achieved
+    std::optional<Verified> best;     // the design at upper
+};
+
+// Bracket, growing or shrinking by factors of 10 from the initial level, then geometric
+// bisection (the level spans decades before convergence) to the relative tolerance. Throws
+// std::runtime_error when no level up to maxGamma is achieved.
+template <typename Attempt>
+Search bisectLevels(const Attempt& attempt, const HinfOptions& options) {
+    Search s;
+    s.upper = options.initialGamma;
+    s.best = attempt(s.upper);
+    while (!s.best) {
+        s.lower = s.upper;
+        s.upper *= 10.0;
+        if (s.upper > options.maxGamma)
+            throw std::runtime_error("hinfSynthesis: no stabilizing controller achieves gamma <= " +
+                                     std::to_string(options.maxGamma));
+        s.best = attempt(s.upper);
+    }
+    while (s.lower == 0.0 && s.upper > options.minGamma) {
+        auto smaller = attempt(s.upper / 10.0);
+        if (!smaller) {
+            s.lower = s.upper / 10.0;
+            break;
+        }
+        s.upper /= 10.0;
+        s.best = std::move(smaller);
+    }
+    while (s.lower > 0.0 && s.upper / s.lower - 1.0 > options.relativeGammaTolerance) {
+        const double middle = std::sqrt(s.upper * s.lower);
+        if (auto v = attempt(middle)) {
+            s.upper = middle;
+            s.best = std::move(v);
+        } else {
+            s.lower = middle;
+        }
+    }
+    return s;
+}
+
 }  // namespace
 
 HinfResult hinfSynthesis(const lti::StateSpace& plant, int nMeasurements, int nControls, const HinfOptions& options) {
@@ -112,8 +160,12 @@ HinfResult hinfSynthesis(const lti::StateSpace& plant, int nMeasurements, int nC
     const lti::StateSpace P = balancedStates(
         regularize(plant, partitionPlant(plant, nMeasurements, nControls), options.regularization, result.regularization));
 
-    // A level is achieved when the central controller exists and its closed loop passes both checks.
-    auto attempt = [&](double gamma) -> std::optional<Verified> {
+    // A level is achieved when the central controller exists and its closed loop is stable with
+    // a norm within the level by AB13DD and by a frequency sweep. The sweep costs more than the
+    // rest of a level together, so a first search confirms by sweep only the level it ends at;
+    // where the sweep disagrees with AB13DD there, a second search confirms every level. Either
+    // way the level reported is confirmed by both.
+    auto attempt = [&](double gamma, bool confirmBySweep) -> std::optional<Verified> {
         ++result.iterations;
         CentralController central = centralController(P, nMeasurements, nControls, gamma);
         if (!central.admissible) return std::nullopt;
@@ -122,47 +174,22 @@ HinfResult hinfSynthesis(const lti::StateSpace& plant, int nMeasurements, int nC
         if (!v.closedLoop.A.allFinite() || spectralAbscissa(v.closedLoop.A) >= -options.stabilityMargin)
             return std::nullopt;
         v.byAb13dd = hinfNorm(v.closedLoop);
-        v.bySweep = peakGainBySweep(v.closedLoop).gain;
-        const double bound = gamma * (1.0 + options.normTolerance);
-        if (v.byAb13dd.gain > bound || v.bySweep > bound) return std::nullopt;
+        if (v.byAb13dd.gain > gamma * (1.0 + options.normTolerance)) return std::nullopt;
+        if (confirmBySweep && !sweepConfirms(v, gamma, options.normTolerance)) return std::nullopt;
         v.controller = std::move(central.controller);
         return v;
     };
-
-    // Bracket: `upper` achieved, `lower` not (or zero), growing or shrinking by factors of 10.
-    double upper = options.initialGamma, lower = 0.0;
-    std::optional<Verified> best = attempt(upper);
-    while (!best) {
-        lower = upper;
-        upper *= 10.0;
-        if (upper > options.maxGamma)
-            throw std::runtime_error("hinfSynthesis: no stabilizing controller achieves gamma <= " +
-                                     std::to_string(options.maxGamma));
-        best = attempt(upper);
-    }
-    while (lower == 0.0 && upper > options.minGamma) {
-        auto smaller = attempt(upper / 10.0);
-        if (!smaller) { lower = upper / 10.0; break; }
-        upper /= 10.0;
-        best = std::move(smaller);
-    }
-    // Geometric bisection: the level spans decades before convergence.
-    while (lower > 0.0 && upper / lower - 1.0 > options.relativeGammaTolerance) {
-        const double middle = std::sqrt(upper * lower);
-        if (auto v = attempt(middle)) {
-            upper = middle;
-            best = std::move(v);
-        } else {
-            lower = middle;
-        }
-    }
-    result.controller = std::move(best->controller);
-    result.closedLoop = std::move(best->closedLoop);
-    result.gamma = upper;
-    result.gammaLowerBound = lower;
-    result.closedLoopNormAb13dd = best->byAb13dd.gain;
-    result.closedLoopNormSweep = best->bySweep;
-    result.peakFrequency = best->byAb13dd.frequency;
+    Search search = bisectLevels([&](double gamma) { return attempt(gamma, false); }, options);
+    if (!sweepConfirms(*search.best, search.upper, options.normTolerance))
+        search = bisectLevels([&](double gamma) { return attempt(gamma, true); }, options);
+    Verified& best = *search.best;
+    result.controller = std::move(best.controller);
+    result.closedLoop = std::move(best.closedLoop);
+    result.gamma = search.upper;
+    result.gammaLowerBound = search.lower;
+    result.closedLoopNormAb13dd = best.byAb13dd.gain;
+    result.closedLoopNormSweep = best.bySweep;
+    result.peakFrequency = best.byAb13dd.frequency;
     return result;
 }
 
