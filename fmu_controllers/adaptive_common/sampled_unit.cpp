@@ -11,13 +11,15 @@ namespace avcosim::controllers {
 
 using namespace avcosim::fmi;
 
-void requireSamplePeriod(double h, const std::string& unitName) {
-    const double period = 1.0 / adaptive::studySampleRate;
-    if (std::abs(h - period) <= 1e-9 * period) return;
+int samplesInStep(double h, const std::string& unitName) {
+    const double samples = std::round(h / kSamplePeriod);
+    // The bound keeps the count an int; a step that long (15 days) is a mistake anyway.
+    if (samples >= 1.0 && samples <= 2e9 && std::abs(h - samples * kSamplePeriod) <= 1e-9 * h)
+        return static_cast<int>(samples);
     std::ostringstream why;
     why.precision(12);
-    why << unitName << " runs at " << adaptive::studySampleRate << " Hz and steps by exactly one sample period ("
-        << period << " s); communication step " << h << " s refused";
+    why << unitName << " runs at " << adaptive::studySampleRate << " Hz and steps by whole sample periods ("
+        << kSamplePeriod << " s); communication step " << h << " s refused";
     throw UnitError(why.str());
 }
 

@@ -1,9 +1,12 @@
-// The behaviour every adaptive unit shares: it steps by exactly one period of the study's
-// sample rate, is open loop (output 0) before its enable time, and turns a failed filter into a
-// UnitError carrying the filter's message, so that no NaN or runaway value leaves the unit.
+// The behaviour every adaptive unit shares: it runs at the study's sample rate, one sample per
+// period of a communication step (a step of k periods runs k samples with the inputs held, as an
+// FMU with a fixed internal step does; a loop is meant to be stepped by one period), is open loop
+// (output 0) before its enable time, and turns a failed filter into a UnitError carrying the
+// filter's message, so that no NaN or runaway value leaves the unit.
 #pragma once
 
 #include "core/adaptive/divergence_guard.hpp"
+#include "core/adaptive/study_sample_rate.hpp"
 #include "core/adaptive/fxlms.hpp"
 #include "core/adaptive/transform_domain_fxlms.hpp"
 #include "fmu_controllers/adaptive_common/path_parameter.hpp"
@@ -14,8 +17,12 @@
 
 namespace avcosim::controllers {
 
-// Throws fmi::UnitError unless h is one period at adaptive::studySampleRate.
-void requireSamplePeriod(double h, const std::string& unitName);
+// One period at adaptive::studySampleRate (s).
+inline constexpr double kSamplePeriod = 1.0 / adaptive::studySampleRate;
+
+// The number of sample periods in communication step h: a whole number k >= 1 (to a relative
+// 1e-9, the rounding of a master's grid); throws fmi::UnitError naming the unit otherwise.
+int samplesInStep(double h, const std::string& unitName);
 
 // True once the step starting at t has reached enableTime (half a period of slack for rounding).
 inline bool reachedTime(double t, double h, double time) { return t >= time - 0.5 * h; }
@@ -67,7 +74,7 @@ struct FxlmsParameters {
     std::vector<double> secondaryPath(const fmi::Context& context, const std::string& unitName) const;
 };
 
-// The unit facts all adaptive units share: fixed step of one sample period, FMU state
+// The unit facts all adaptive units share: fixed communication step (whole sample periods), FMU state
 // supported, seconds declared, default experiment at the sample rate.
 fmi::UnitInfo adaptiveUnitInfo(const std::string& modelIdentifier, const std::string& guid,
                                const std::string& description, double stopTime);

@@ -37,8 +37,16 @@ public:
     }
 
     void doStep(double t, double h) override {
-        requireSamplePeriod(h, kName);
-        const bool enabled = reachedTime(t, h, parameters_.enableTime);
+        const int samples = samplesInStep(h, kName);
+        for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+    }
+
+    void saveState(StateWriter& out) const override { saveEngaged(out, filter_, transformDomain_); }
+    void loadState(StateReader& in) override { loadEngaged(in, filter_, transformDomain_); }
+
+private:
+    void sample(double t) {
+        const bool enabled = reachedTime(t, kSamplePeriod, parameters_.enableTime);
         if (transformDomain_) {
             if (!enabled) {
                 transformDomain_->observe(error_);
@@ -54,10 +62,6 @@ public:
         }
     }
 
-    void saveState(StateWriter& out) const override { saveEngaged(out, filter_, transformDomain_); }
-    void loadState(StateReader& in) override { loadEngaged(in, filter_, transformDomain_); }
-
-private:
     static constexpr const char* kName = "FeedbackFxlmsController";
     double error_ = 0.0, control_ = 0.0, reference_ = 0.0;
     // Annex C2's length; the 1600-tap estimate, which the regenerated reference needs on the

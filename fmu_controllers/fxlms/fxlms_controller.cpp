@@ -39,9 +39,17 @@ public:
     }
 
     void doStep(double t, double h) override {
-        requireSamplePeriod(h, kName);
-        // The inputs belong to t; the control computed from them is held over [t, t + h].
-        const bool enabled = reachedTime(t, h, parameters_.enableTime);
+        const int samples = samplesInStep(h, kName);
+        for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+    }
+
+    void saveState(StateWriter& out) const override { saveEngaged(out, fxlms_, transformDomain_); }
+    void loadState(StateReader& in) override { loadEngaged(in, fxlms_, transformDomain_); }
+
+private:
+    // The inputs belong to t; the control computed from them is held over the sample.
+    void sample(double t) {
+        const bool enabled = reachedTime(t, kSamplePeriod, parameters_.enableTime);
         if (transformDomain_) {
             if (!enabled) {
                 transformDomain_->observe(reference_);
@@ -55,10 +63,6 @@ public:
         }
     }
 
-    void saveState(StateWriter& out) const override { saveEngaged(out, fxlms_, transformDomain_); }
-    void loadState(StateReader& in) override { loadEngaged(in, fxlms_, transformDomain_); }
-
-private:
     static constexpr const char* kName = "FxlmsController";
     double reference_ = 0.0, error_ = 0.0, control_ = 0.0;
     FxlmsParameters parameters_;

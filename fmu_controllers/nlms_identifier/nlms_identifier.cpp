@@ -86,12 +86,14 @@ public:
     }
 
     void doStep(double, double h) override {
-        requireSamplePeriod(h, "NlmsIdentifier");
-        error_ = nlms_->adapt(excitation_, response_);
-        if (nlms_->status() != adaptive::FilterStatus::running) excitation_ = error_ = 0.0;
-        requireRunning(nlms_->status(), nlms_->message());
+        const int samples = samplesInStep(h, "NlmsIdentifier");
+        for (int i = 0; i < samples; ++i) {
+            error_ = nlms_->adapt(excitation_, response_);
+            if (nlms_->status() != adaptive::FilterStatus::running) excitation_ = error_ = 0.0;
+            requireRunning(nlms_->status(), nlms_->message());
+            excitation_ = noise_(rng_);
+        }
         if (!truth_.empty()) misalignment_ = adaptive::misalignmentDb(nlms_->weights(), truth_);
-        excitation_ = noise_(rng_);
     }
 
     // The estimate after the last step, however long the run was.

@@ -69,8 +69,16 @@ public:
     }
 
     void doStep(double t, double h) override {
-        requireSamplePeriod(h, "RlsFeedforwardController");
-        if (!reachedTime(t, h, enableTime_)) {
+        const int samples = samplesInStep(h, "RlsFeedforwardController");
+        for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+    }
+
+    void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
+    void loadState(StateReader& in) override { loadFilter(in, *filter_); }
+
+private:
+    void sample(double t) {
+        if (!reachedTime(t, kSamplePeriod, enableTime_)) {
             filter_->observe(reference_);
             compensated_ = reference_;
             requireRunning(filter_->status(), filter_->message());
@@ -81,10 +89,6 @@ public:
         requireRunning(filter_->status(), filter_->message());
     }
 
-    void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
-    void loadState(StateReader& in) override { loadFilter(in, *filter_); }
-
-private:
     static constexpr int kMaxOrder = 2048;
     double reference_ = 0.0, error_ = 0.0, control_ = 0.0, compensated_ = 0.0;
     int order_ = 70;                          // Annex C3

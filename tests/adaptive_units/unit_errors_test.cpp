@@ -1,5 +1,5 @@
-// Every adaptive unit refuses a communication step other than 1/1600 s, and a missing FIR file
-// is fmi2Error with a message naming the parameter, not a crash.
+// Every adaptive unit refuses a communication step that is not a whole number of 1/1600 s
+// periods, and a missing FIR file is fmi2Error with a message naming the parameter, not a crash.
 #include "tests/adaptive_units/unit_harness.hpp"
 
 #include "master/importer/import_error.hpp"
