@@ -24,6 +24,13 @@ inline constexpr double kSamplePeriod = 1.0 / adaptive::studySampleRate;
 // 1e-9, the rounding of a master's grid); throws fmi::UnitError naming the unit otherwise.
 int samplesInStep(double h, const std::string& unitName);
 
+// Runs sample(t_i) for each sample t_i = t + i T of the communication step [t, t + h].
+template <typename Sample>
+void runSamples(double t, double h, const std::string& unitName, Sample&& sample) {
+    const int samples = samplesInStep(h, unitName);
+    for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+}
+
 // True once the step starting at t has reached enableTime (half a period of slack for rounding).
 inline bool reachedTime(double t, double h, double time) { return t >= time - 0.5 * h; }
 

@@ -39,8 +39,7 @@ public:
     }
 
     void doStep(double t, double h) override {
-        const int samples = samplesInStep(h, kName);
-        for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+        runSamples(t, h, kName, [this](double ti) { sample(ti); });
     }
 
     void saveState(StateWriter& out) const override { saveEngaged(out, fxlms_, transformDomain_); }

@@ -69,8 +69,7 @@ public:
     }
 
     void doStep(double t, double h) override {
-        const int samples = samplesInStep(h, "RlsFeedforwardController");
-        for (int i = 0; i < samples; ++i) sample(t + i * kSamplePeriod);
+        runSamples(t, h, "RlsFeedforwardController", [this](double ti) { sample(ti); });
     }
 
     void saveState(StateWriter& out) const override { saveFilter(out, *filter_); }
