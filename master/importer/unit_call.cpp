@@ -45,6 +45,12 @@ Slot* claimSlot() {
     return nullptr;
 }
 
+// Only the slot's own thread writes it, so a load and a store do what fetch_add would, without
+// the locked read-modify-write that costs as much as a small unit call, twice per call.
+void countCall(Slot& slot) noexcept {
+    slot.calls.store(slot.calls.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+}
+
 UnitCall read(const Slot& slot) {
     return {slot.instance.load(std::memory_order_relaxed), slot.model.load(std::memory_order_relaxed),
             slot.function.load(std::memory_order_relaxed), slot.time.load(std::memory_order_relaxed)};
@@ -60,11 +66,11 @@ UnitCallScope::UnitCallScope(const char* instance, const char* model, const char
     slot->model.store(model, std::memory_order_relaxed);
     slot->function.store(function, std::memory_order_relaxed);
     slot->time.store(time, std::memory_order_relaxed);
-    slot->calls.fetch_add(1, std::memory_order_release);
+    countCall(*slot);
 }
 
 UnitCallScope::~UnitCallScope() {
-    if (threadSlot != nullptr) threadSlot->calls.fetch_add(1, std::memory_order_release);
+    if (threadSlot != nullptr) countCall(*threadSlot);
 }
 
 bool callOfThisThread(UnitCall* call) noexcept {

@@ -25,9 +25,10 @@ double seconds(std::chrono::steady_clock::duration d) { return std::chrono::dura
 
 }  // namespace
 
-LoopRecord runContinuousLoop(const std::filesystem::path& folder, const std::string& tag, const ControlCase& c,
-                             const LoopTiming& timing, const std::string& secondaryFile,
-                             const std::string& couplingFile, int noiseSeed) {
+SystemDescription continuousLoopSystem(const std::filesystem::path& folder, const std::string& tag,
+                                       const ControlCase& c, const LoopTiming& timing,
+                                       const std::string& secondaryFile, const std::string& couplingFile,
+                                       int noiseSeed) {
     using C = ConnectorKind;
     const auto real = SsdType::Real;
     const ControllerUnit unit = controllerUnit(c, secondaryFile, couplingFile, timing.enableTime);
@@ -45,12 +46,22 @@ LoopRecord runContinuousLoop(const std::filesystem::path& folder, const std::str
                           {"controller", "u", "plant", "u"}};
     if (unit.takesReference) system.connections.push_back({"plant", "am1", "controller", "x"});
     system.defaultExperiment = {0.0, timing.stopTime};
-    const auto ssd = folder / (tag + ".ssd");
-    writeSystemDescription(system, ssd);
+    return system;
+}
 
-    const RecordedRun run = runRecorded(system, {{std::nullopt, timing.stopTime, kPeriod}, Algorithm::GaussSeidel,
-                                                 {"plant.am2", "controller.u", "disturbance.d"},
-                                                 folder / (tag + "_record.csv")});
+RunRequest continuousLoopRequest(const std::filesystem::path& folder, const std::string& tag,
+                                 const LoopTiming& timing) {
+    return {{std::nullopt, timing.stopTime, kPeriod}, Algorithm::GaussSeidel,
+            {"plant.am2", "controller.u", "disturbance.d"}, folder / (tag + "_record.csv")};
+}
+
+LoopRecord runContinuousLoop(const std::filesystem::path& folder, const std::string& tag, const ControlCase& c,
+                             const LoopTiming& timing, const std::string& secondaryFile,
+                             const std::string& couplingFile, int noiseSeed) {
+    const SystemDescription system =
+        continuousLoopSystem(folder, tag, c, timing, secondaryFile, couplingFile, noiseSeed);
+    writeSystemDescription(system, folder / (tag + ".ssd"));
+    const RecordedRun run = runRecorded(system, continuousLoopRequest(folder, tag, timing));
     const auto& order = run.summary.steppingOrder;
     if (order.empty() || order.front() != "disturbance" || order.at(1) != "plant")
         throw std::runtime_error(tag + ": expected the stepping order disturbance, plant, controller");

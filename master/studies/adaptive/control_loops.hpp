@@ -8,7 +8,9 @@
 //    in the reference only for the controllers that compensate it (Annex C3; C1 has none).
 #pragma once
 
+#include "master/stepping/run_requests.hpp"
 #include "master/studies/common/control_cases.hpp"
+#include "master/system/system_description.hpp"
 
 #include <filesystem>
 #include <string>
@@ -26,8 +28,18 @@ struct LoopRecord {
     double secondsPerSample = 0.0;        // continuous: whole co-simulation; fir: the controller alone
 };
 
-// Writes <tag>.ssd and the master's record <tag>_record.csv into folder (products: the loop is
-// scored from memory). Throws when the run fails.
+// The continuous loop of one case as a system (its units, parameters and connections) and the
+// run the study makes of it: Gauss-Seidel on the 1600 Hz grid, recording plant.am2, controller.u
+// and disturbance.d to <tag>_record.csv in folder. Throws when a unit is not found.
+SystemDescription continuousLoopSystem(const std::filesystem::path& folder, const std::string& tag,
+                                       const ControlCase& c, const LoopTiming& timing,
+                                       const std::string& secondaryFile, const std::string& couplingFile,
+                                       int noiseSeed);
+RunRequest continuousLoopRequest(const std::filesystem::path& folder, const std::string& tag,
+                                 const LoopTiming& timing);
+
+// Runs continuousLoopSystem as continuousLoopRequest says; writes <tag>.ssd and the master's record
+// <tag>_record.csv into folder (products: the loop is scored from memory). Throws when the run fails.
 LoopRecord runContinuousLoop(const std::filesystem::path& folder, const std::string& tag, const ControlCase& c,
                              const LoopTiming& timing, const std::string& secondaryFile,
                              const std::string& couplingFile, int noiseSeed);
