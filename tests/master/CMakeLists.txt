@@ -32,12 +32,21 @@ if(TARGET avcosim)
   set_tests_properties(master_closed_loop PROPERTIES ENVIRONMENT "AVCOSIM_FMU_DIR=${AVCOSIM_FMU_DIR}")
 
   # Runs through the packed units seen by the in-memory recorder beside the CSV.
-  add_executable(test_master_observed_run observed_run_test.cpp command_line.cpp)
+  add_executable(test_master_observed_run observed_run_test.cpp command_line.cpp driven_plant.cpp)
   target_link_libraries(test_master_observed_run PRIVATE avcosim_master GTest::gtest_main)
   target_compile_definitions(test_master_observed_run PRIVATE AVCOSIM_EXECUTABLE="$<TARGET_FILE:avcosim>"
     AVCOSIM_TEST_FMU_DIR="${AVCOSIM_FMU_DIR}")
   add_dependencies(test_master_observed_run ThreeCartPlant_fmu DisturbanceSource_fmu)
   add_test(NAME master_observed_run COMMAND test_master_observed_run)
+
+  # The step loop allocates nothing.
+  add_executable(test_master_step_loop_allocation step_loop_allocation_test.cpp command_line.cpp driven_plant.cpp)
+  target_link_libraries(test_master_step_loop_allocation PRIVATE avcosim_master avcosim_allocation_counter
+                        GTest::gtest_main)
+  target_compile_definitions(test_master_step_loop_allocation PRIVATE AVCOSIM_EXECUTABLE="$<TARGET_FILE:avcosim>"
+    AVCOSIM_TEST_FMU_DIR="${AVCOSIM_FMU_DIR}")
+  add_dependencies(test_master_step_loop_allocation ThreeCartPlant_fmu DisturbanceSource_fmu)
+  add_test(NAME master_step_loop_allocation COMMAND test_master_step_loop_allocation)
 
   # The unit settings against the model descriptions the FMUs pack, and through the plant unit.
   add_executable(test_master_unit_settings unit_settings_test.cpp)

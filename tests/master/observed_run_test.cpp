@@ -5,6 +5,7 @@
 #include "master/stepping/run_requests.hpp"
 
 #include "tests/master/command_line.hpp"
+#include "tests/master/driven_plant.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,18 +13,6 @@
 
 namespace avcosim::master {
 namespace {
-
-// The plant under a coloured-noise force, as a system held in memory.
-SystemDescription drivenPlant() {
-    SystemDescription system;
-    system.name = "driven_plant";
-    system.components = {{"disturbance", AVCOSIM_TEST_FMU_DIR "/DisturbanceSource.fmu", {}, {}},
-                         {"plant", AVCOSIM_TEST_FMU_DIR "/ThreeCartPlant.fmu", {},
-                          {{"structure", SsdType::String, "robust_study"}}}};
-    system.connections = {{"disturbance", "d", "plant", "d"}};
-    system.defaultExperiment = {0.0, 2.0};
-    return system;
-}
 
 // Counts what it sees and fails at point `failAt`.
 class FailingObserver final : public Observer {
@@ -41,7 +30,7 @@ TEST(ObservedRun, TheInMemoryRecordIsTheCsvBitForBit) {
     testing::TempFolder folder("observed_run");
     TimeSeriesRecorder memory;
     const std::array<Observer*, 1> observers{&memory};
-    const RunSummary summary = runSystem(drivenPlant(), {{std::nullopt, std::nullopt, 0.01}, Algorithm::Jacobi,
+    const RunSummary summary = runSystem(testing::drivenPlant(2.0), {{std::nullopt, std::nullopt, 0.01}, Algorithm::Jacobi,
                                                          {"disturbance.d", "plant.x2", "plant.am2"}, folder.path() / "run.csv"},
                                          observers);
     const CsvTable csv = CsvTable::read(folder.path() / "run.csv");
@@ -57,7 +46,7 @@ TEST(ObservedRun, AFailingObserverStopsTheRunAndEveryObserverKeepsThePointsSoFar
     TimeSeriesRecorder memory;
     FailingObserver failing(50);
     const std::array<Observer*, 2> observers{&memory, &failing};
-    EXPECT_THROW(runSystem(drivenPlant(), {{std::nullopt, std::nullopt, 0.01}, Algorithm::GaussSeidel, {"plant.x2"},
+    EXPECT_THROW(runSystem(testing::drivenPlant(2.0), {{std::nullopt, std::nullopt, 0.01}, Algorithm::GaussSeidel, {"plant.x2"},
                                            folder.path() / "run.csv"},
                            observers),
                  std::runtime_error);

@@ -27,8 +27,8 @@ endif()
 
 # doStep allocates nothing: malloc of the statically linked code is wrapped to count.
 add_executable(plant_allocation_tests allocation_test.cpp)
-target_link_libraries(plant_allocation_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source GTest::gtest_main)
-target_link_options(plant_allocation_tests PRIVATE -Wl,--wrap=malloc)
+target_link_libraries(plant_allocation_tests PRIVATE avcosim_three_cart_plant avcosim_disturbance_source
+                      avcosim_allocation_counter GTest::gtest_main)
 target_compile_definitions(plant_allocation_tests PRIVATE
   AVCOSIM_PLANT_RESOURCE_DIR="${AVCOSIM_PLANT_RESOURCE_DIR}")
 add_test(NAME plant_allocation_tests COMMAND plant_allocation_tests)
