@@ -56,6 +56,8 @@ TimeGrid::TimeGrid(double startTime, double stopTime, double stepSize)
     const double whole = std::floor(ratio);
     steps_ = static_cast<std::int64_t>(whole);
     if (ratio - whole > kGridRoundingFraction * std::max(1.0, ratio) || steps_ == 0) ++steps_;
+    const double last = stop_ - time(steps_ - 1);
+    lastStep_ = std::abs(last - step_) <= kGridRoundingFraction * step_ ? step_ : last;
 }
 
 double TimeGrid::time(std::int64_t n) const {

@@ -27,6 +27,23 @@ TEST(TimeGrid, LastStepIsShortenedToLandOnTheStopTime) {
     EXPECT_NEAR(grid.stepLength(3), 0.1, 1e-12);
 }
 
+// Units that keep their exact step map for one step length (the plant's zero-order hold) must
+// see that length every step, not the rounding of t_{n+1} - t_n (which differs from 1/1600 s on
+// more than half the steps of this grid); the points still land within an ulp of t_n + h.
+TEST(TimeGrid, EveryWholeStepHasTheNominalLengthBitForBit) {
+    const double h = 1.0 / 1600.0;
+    const TimeGrid grid(0.0, 20.0, h);
+    ASSERT_EQ(grid.steps(), 32000);
+    int roundedDifferences = 0;
+    for (std::int64_t n = 0; n < grid.steps(); ++n) {
+        ASSERT_EQ(grid.stepLength(n), h) << "step " << n;
+        const double next = grid.time(n + 1);
+        if (grid.time(n + 1) - grid.time(n) != h) ++roundedDifferences;
+        ASSERT_LE(std::abs(grid.time(n) + h - next), std::numeric_limits<double>::epsilon() * next) << "step " << n;
+    }
+    EXPECT_GT(roundedDifferences, 0);  // what the nominal length avoids
+}
+
 TEST(TimeGrid, PointsComeFromTheIndexSoLongRunsDoNotDrift) {
     const TimeGrid grid(0.0, 1e4, 1e-3);
     double summed = 0.0;
