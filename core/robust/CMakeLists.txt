@@ -13,6 +13,7 @@ add_library(avcosim_robust STATIC
   mu_lower_bound.cpp
   parallel_for.cpp
   mu_analysis.cpp
+  mu_peak.cpp
   uncertain_system.cpp
   robust_margins.cpp
   perturbation_realization.cpp

@@ -47,6 +47,14 @@ MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vecto
                       withLowerBound);
 }
 
+MuPeak robustStabilityPeak(const UncertainSystem& closedLoop, const MuAnalysis& grid, RealParameters reals) {
+    return muPeak(closedLoop.seenByUncertainty(), chosen(closedLoop.blockStructure(), reals), grid);
+}
+
+MuPeak robustPerformancePeak(const UncertainSystem& closedLoop, const MuAnalysis& grid, RealParameters reals) {
+    return muPeak(squaredForPerformance(closedLoop), chosen(closedLoop.blockStructure(true), reals), grid);
+}
+
 namespace {
 
 FullScalingPeak fullScalingPeak(const lti::StateSpace& M, const BlockStructure& blocks, const MuAnalysis& diagonal,

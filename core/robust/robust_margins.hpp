@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/robust/mu_analysis.hpp"
+#include "core/robust/mu_peak.hpp"
 #include "core/robust/uncertain_system.hpp"
 
 #include <vector>
@@ -30,6 +31,13 @@ lti::StateSpace squaredForPerformance(const UncertainSystem& closedLoop);
 // robust performance holds (on the grid) when peakUpper < 1.
 MuAnalysis robustPerformance(const UncertainSystem& closedLoop, const std::vector<double>& frequencies,
                              RealParameters reals = RealParameters::AsReal, bool withLowerBound = true);
+
+// The peak over frequency (mu_peak.hpp) of robustStability / robustPerformance, from their grid
+// analysis `grid` of the same loop and reals.
+MuPeak robustStabilityPeak(const UncertainSystem& closedLoop, const MuAnalysis& grid,
+                           RealParameters reals = RealParameters::AsReal);
+MuPeak robustPerformancePeak(const UncertainSystem& closedLoop, const MuAnalysis& grid,
+                             RealParameters reals = RealParameters::AsReal);
 
 // The peak over the grid of mu with full scalings on the repeated real blocks (fullScalingBound)
 // of a loop, refined from an AB13MD analysis `diagonal` of the same loop and reals: frequencies

@@ -7,7 +7,8 @@ target_compile_definitions(robust_problem_test PRIVATE
 add_test(NAME robust_study.problem COMMAND robust_problem_test)
 
 # The sampled plants are closed with the H-infinity design and with the packed mu designs.
-add_executable(robust_sampling_test sampled_robustness_test.cpp dk_design_test.cpp full_scaling_peak_test.cpp)
+add_executable(robust_sampling_test sampled_robustness_test.cpp dk_design_test.cpp full_scaling_peak_test.cpp
+                                    mu_peak_design_test.cpp)
 target_link_libraries(robust_sampling_test PRIVATE avcosim_robust_problem GTest::gtest_main)
 target_compile_definitions(robust_sampling_test PRIVATE
   ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf"

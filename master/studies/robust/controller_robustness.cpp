@@ -32,6 +32,9 @@ ControllerRobustness analyseController(const robust::UncertainSystem& tied, cons
     r.stabilityMixedFull = robust::robustStabilityFullScalings(loop, r.stabilityMixed);
     r.performanceMixedFull = robust::robustPerformanceFullScalings(loop, r.performanceMixed);
     r.performanceComplexFull = robust::robustPerformanceFullScalings(loop, r.performanceComplex, RealParameters::AsComplex);
+    r.stabilityMixedPeak = robust::robustStabilityPeak(loop, r.stabilityMixed);
+    r.performanceMixedPeak = robust::robustPerformancePeak(loop, r.performanceMixed);
+    r.performanceComplexPeak = robust::robustPerformancePeak(loop, r.performanceComplex, RealParameters::AsComplex);
     r.sampledTied = robust_problem::sampledStability(loop, kSamplingSeed, kSampledPlants);
     r.sampledIndependent = robust_problem::sampledStability(loop8, kSamplingSeed, kSampledPlants);
     r.worstCase = robust::worstCaseGain(loop, frequencies);

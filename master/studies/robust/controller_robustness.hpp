@@ -20,6 +20,8 @@ struct ControllerRobustness {
     // Peaks with full scalings on the repeated k and b (AB13MD's are diagonal); complex: k and b
     // as repeated complex scalars.
     robust::FullScalingPeak stabilityMixedFull, performanceMixedFull, performanceComplexFull;
+    // The diagonal-scaling (AB13MD) and lower bounds refined between the grid's points.
+    robust::MuPeak stabilityMixedPeak, performanceMixedPeak, performanceComplexPeak;
     robust_problem::SampledStability sampledTied, sampledIndependent;
     robust::WorstCase worstCase;  // of the tied (k, b) loop
     double nominalPeak = 0.0;     // H-infinity norm of the nominal closed loop (dist, noise -> e)

@@ -3,6 +3,7 @@
 #include "core/robust_problem/generalized_plant.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace avcosim::master {
 
@@ -11,6 +12,17 @@ namespace {
 nlohmann::ordered_json muFigures(const robust::MuAnalysis& mu) {
     return {{"upper", mu.peakUpper}, {"upper_frequency", mu.peakUpperFrequency},
             {"lower", mu.peakLower}, {"lower_frequency", mu.peakLowerFrequency}};
+}
+
+// The bounds' peak over frequency beside the grid's (a frequency of -1 stands for infinity, which
+// JSON cannot hold).
+void addPeakFigures(nlohmann::ordered_json& m, const robust::MuPeak& peak) {
+    const auto frequency = [](double w) { return std::isinf(w) ? -1.0 : w; };
+    m["peak_upper"] = peak.upper;
+    m["peak_upper_frequency"] = frequency(peak.upperFrequency);
+    m["peak_lower"] = peak.lower;
+    m["peak_lower_frequency"] = frequency(peak.lowerFrequency);
+    m["peak_frequency_tolerance"] = peak.frequencyTolerance;
 }
 
 // The bracket of robust performance in the design's own terms: for Annex A's complex design,
@@ -37,6 +49,9 @@ void addMuAnalyses(nlohmann::ordered_json& m, const ControllerRobustness& r) {
     m["robust_performance_complex"]["full_scaling_upper_frequency"] = r.performanceComplexFull.frequency;
     m["robust_stability_mixed"]["full_scaling_upper"] = r.stabilityMixedFull.upper;
     m["robust_stability_mixed"]["full_scaling_upper_frequency"] = r.stabilityMixedFull.frequency;
+    addPeakFigures(m["robust_performance_mixed"], r.performanceMixedPeak);
+    addPeakFigures(m["robust_performance_complex"], r.performanceComplexPeak);
+    addPeakFigures(m["robust_stability_mixed"], r.stabilityMixedPeak);
 }
 
 nlohmann::ordered_json worstCaseFigures(const ControllerRobustness& r, const WorstCaseRealisation& worst) {

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -104,8 +105,23 @@ struct RobustFindings {
     nlohmann::ordered_json metrics;  // metrics.json sections by key
     std::vector<std::string> realisationNotes, divergenceNotes;
     std::set<std::string> divergedRuns;  // CSV files of runs that diverged: left out of the time plots
-    std::string table;
+    std::string table, peakTable;
 };
+
+// "bound at frequency" of a grid figure or a peak (infinity: the high-frequency limit).
+std::string boundAt(double bound, double frequency) {
+    return fixed(bound, "%.4f") + " at " + (std::isinf(frequency) ? std::string("inf") : fixed(frequency, "%.4g"));
+}
+
+std::string peakRow(const robust_problem::StudyController& c, const ControllerRobustness& r) {
+    const auto both = [](const robust::MuAnalysis& grid, const robust::MuPeak& peak) {
+        return boundAt(grid.peakUpper, grid.peakUpperFrequency) + " / " + boundAt(peak.upper, peak.upperFrequency) +
+               " | " + boundAt(grid.peakLower, grid.peakLowerFrequency) + " / " + boundAt(peak.lower, peak.lowerFrequency);
+    };
+    return "| " + c.title + " | " + both(r.performanceMixed, r.performanceMixedPeak) + " | " +
+           both(r.performanceComplex, r.performanceComplexPeak) + " | " + both(r.stabilityMixed, r.stabilityMixedPeak) +
+           " |\n";
+}
 
 // The controller analysed on its design model and co-simulated on the nominal and the
 // worst-case plant; writes <key>.json, mu_<key>.csv and the runs' files.
@@ -199,6 +215,7 @@ void studyController(const robust_problem::StudyController& c, const RobustProbl
     noteDivergences(c, f, findings);
     addRmsFigures(report, c, f);
     findings.table += tableRow(c, f, designs);
+    findings.peakTable += peakRow(c, f.robustness);
 }
 
 // The loop with the controller off, nominal plant: the reference of every RMS figure.
@@ -222,7 +239,16 @@ void runRobustStudy(const std::filesystem::path& folder) {
                             "| design | gamma | order | mu RP mixed (upper / full-D-G upper / lower) | mu RP complex "
                             "(independent / repeated scalars, full D) | RS mixed (upper / full-D-G upper) | RS 8 springs | "
                             "sampled stable (tied / 8 springs) | worst-case gain | RMS x2 nom / worst [m] | RMS fs nom / "
-                            "worst [N] | design time [s] |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"};
+                            "worst [N] | design time [s] |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+                            "The same bounds over frequency: the largest on the analysis grid (" +
+                                std::to_string(problem.grid.size()) +
+                                " points) beside the peak found between its points (golden-section search around the "
+                                "three largest grid maxima to a relative 1e-4 in frequency, and the limits at 0 and "
+                                "infinity; the lower bound searched at the upper bound's peak and at its own). Each is "
+                                "a bound evaluated at the frequency given (rad/s); metrics.json holds both "
+                                "(peak_upper, peak_lower).\n\n| design | RP mixed, AB13MD upper: grid / peak | RP mixed "
+                                "lower: grid / peak | RP complex upper: grid / peak | RP complex lower: grid / peak | RS "
+                                "mixed upper: grid / peak | RS mixed lower: grid / peak |\n|---|---:|---:|---:|---:|---:|---:|\n"};
     for (const auto& c : designs.controllers) studyController(c, problem, designs, folder, report, findings);
     runOpenLoop(folder, report, findings.metrics);
     for (const auto& reduction : designs.reductions)
@@ -232,6 +258,7 @@ void runRobustStudy(const std::filesystem::path& folder) {
     compareWithStudy(report, findings.metrics, designs);
     describeCosimulation(report, findings.realisationNotes);
     report.addParagraph(findings.table);
+    report.addParagraph(findings.peakTable);
     if (!findings.divergenceNotes.empty()) {
         std::string notes = "Runs that diverged (a run that overflowed stopped there, and its CSV holds the rows up to "
                             "that step; the time plots leave every diverged run out):\n";
