@@ -24,5 +24,6 @@ add_library(avcosim_robust STATIC
   soft_max_minimizer.cpp
   dk_iteration.cpp
   model_reduction.cpp
+  numerical_libraries.cpp
 )
-target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot avcosim_dsdp Threads::Threads)
+target_link_libraries(avcosim_robust PUBLIC avcosim_lti Eigen3::Eigen PRIVATE avcosim_slicot avcosim_dsdp Threads::Threads ${CMAKE_DL_LIBS})

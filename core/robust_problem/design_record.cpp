@@ -18,7 +18,10 @@ namespace {
 using nlohmann::ordered_json;
 
 constexpr const char* kRecordFile = "designs.json";
-constexpr int kFormatVersion = 1;
+// What differs between two runs of the same designs (the threads, every time), kept out of
+// designs.json so that two runs give byte-identical designs and records.
+constexpr const char* kRunFile = "design_run.json";
+constexpr int kFormatVersion = 2;
 
 // JSON has no infinity or NaN (an unstable loop's mu is infinite, an order not evaluated NaN):
 // those go as strings, so that a figure reads back exactly.
@@ -78,8 +81,7 @@ ordered_json hinfToJson(const HinfDesign& h) {
             {"closed_loop_hinf_sweep", number(s.closedLoopNormSweep)},
             {"peak_frequency", number(s.peakFrequency)},
             {"sb10fd_calls", s.iterations},
-            {"regularization", s.regularization},
-            {"seconds", h.seconds}};
+            {"regularization", s.regularization}};
 }
 
 void hinfFromJson(const ordered_json& j, HinfDesign& h) {
@@ -91,7 +93,6 @@ void hinfFromJson(const ordered_json& j, HinfDesign& h) {
     s.peakFrequency = number(j.at("peak_frequency"));
     s.iterations = j.at("sb10fd_calls").get<int>();
     s.regularization = j.at("regularization").get<std::string>();
-    h.seconds = number(j.at("seconds"));
 }
 
 ordered_json dkStepToJson(const robust::DkIterationLog& step) {
@@ -103,8 +104,7 @@ ordered_json dkStepToJson(const robust::DkIterationLog& step) {
             {"order", step.controllerOrder},
             {"scaling_orders", step.scalingOrders},
             {"scaling_fit_error", number(step.scalingFitError)},
-            {"stable", step.closedLoopStable},
-            {"seconds", step.seconds}};
+            {"stable", step.closedLoopStable}};
 }
 
 robust::DkIterationLog dkStepFromJson(const ordered_json& j) {
@@ -116,8 +116,7 @@ robust::DkIterationLog dkStepFromJson(const ordered_json& j) {
             .controllerOrder = j.at("order").get<int>(),
             .scalingOrders = j.at("scaling_orders").get<std::vector<int>>(),
             .scalingFitError = number(j.at("scaling_fit_error")),
-            .closedLoopStable = j.at("stable").get<bool>(),
-            .seconds = number(j.at("seconds"))};
+            .closedLoopStable = j.at("stable").get<bool>()};
 }
 
 ordered_json dkRunToJson(const DkRun& run) {
@@ -126,7 +125,7 @@ ordered_json dkRunToJson(const DkRun& run) {
     return {{"key", run.key},           {"unit", run.unitName},
             {"log_file", run.logFile},  {"model", nameOf(run.model, kModels)},
             {"method", nameOf(run.method, kMethods)},
-            {"seconds", run.seconds},   {"failure", run.failure},
+            {"failure", run.failure},
             {"stop_reason", run.result.stopReason}, {"log", log}};
 }
 
@@ -136,7 +135,6 @@ DkRun dkRunFromJson(const ordered_json& j) {
               .logFile = j.at("log_file").get<std::string>(),
               .model = valueOf(j.at("model"), kModels),
               .method = valueOf(j.at("method"), kMethods),
-              .seconds = number(j.at("seconds")),
               .failure = j.at("failure").get<std::string>()};
     run.result.stopReason = j.at("stop_reason").get<std::string>();
     for (const auto& step : j.at("log")) run.result.log.push_back(dkStepFromJson(step));
@@ -181,13 +179,81 @@ ReducedDesign reductionFromJson(const ordered_json& j) {
     return r;
 }
 
+ordered_json librariesToJson(const robust::NumericalLibraries& l) {
+    return {{"blas", l.blas},     {"lapack", l.lapack}, {"slicot", l.slicot},
+            {"dsdp", l.dsdp},     {"libm", l.libm},     {"cpu_fma_and_avx2", l.fmaAndAvx2}};
+}
+
+robust::NumericalLibraries librariesFromJson(const ordered_json& j) {
+    return {.blas = j.at("blas").get<std::string>(),
+            .lapack = j.at("lapack").get<std::string>(),
+            .slicot = j.at("slicot").get<std::string>(),
+            .dsdp = j.at("dsdp").get<std::string>(),
+            .libm = j.at("libm").get<std::string>(),
+            .fmaAndAvx2 = j.at("cpu_fma_and_avx2").get<bool>()};
+}
+
+ordered_json runToJson(const RobustDesigns& d) {
+    ordered_json dkRuns = ordered_json::object(), controllers = ordered_json::object();
+    for (const auto& run : d.dkRuns) {
+        ordered_json steps = ordered_json::array();
+        for (const auto& step : run.result.log) steps.push_back(number(step.seconds));
+        dkRuns[run.key] = {{"seconds", number(run.seconds)}, {"step_seconds", steps}};
+    }
+    for (const auto& c : d.controllers) controllers[c.key] = number(c.seconds);
+    return {{"format_version", kFormatVersion}, {"threads", d.threads},       {"hinf_seconds", number(d.hinf.seconds)},
+            {"dk_runs", dkRuns},               {"controller_seconds", controllers}};
+}
+
+// The times and threads of the designs already read from designs.json.
+void runFromJson(const ordered_json& j, RobustDesigns& d) {
+    d.threads = j.at("threads").get<std::size_t>();
+    d.hinf.seconds = number(j.at("hinf_seconds"));
+    for (auto& run : d.dkRuns) {
+        const ordered_json& times = j.at("dk_runs").at(run.key);
+        run.seconds = number(times.at("seconds"));
+        const ordered_json& steps = times.at("step_seconds");
+        if (steps.size() != run.result.log.size())
+            throw std::invalid_argument("DK run \"" + run.key + "\" has " + std::to_string(steps.size()) +
+                                        " step times for " + std::to_string(run.result.log.size()) + " steps");
+        for (std::size_t i = 0; i < steps.size(); ++i) run.result.log[i].seconds = number(steps[i]);
+    }
+    for (auto& c : d.controllers) c.seconds = number(j.at("controller_seconds").at(c.key));
+}
+
+void writeJsonFile(const ordered_json& j, const std::filesystem::path& file) {
+    std::ofstream out(file);
+    out << j.dump(2) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+// Parses file, checks its format version and hands it to read; errors name the file.
+template <typename Read>
+void readJsonFile(const std::filesystem::path& file, const Read& read) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read the robust designs' record " + file.string());
+    try {
+        const ordered_json j = ordered_json::parse(in);
+        if (j.at("format_version").get<int>() != kFormatVersion)
+            throw std::invalid_argument("format_version " + j.at("format_version").dump() + ", expected " +
+                                        std::to_string(kFormatVersion));
+        read(j);
+    } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(file.string() + ": " + e.what());
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(file.string() + ": " + e.what());
+    }
+}
+
 std::string controllerFile(const StudyController& c) { return c.key + ".json"; }
 
 }  // namespace
 
 void writeDesignRecord(const RobustDesigns& designs, const std::filesystem::path& folder) {
     std::filesystem::create_directories(folder);
-    ordered_json record{{"format_version", kFormatVersion}, {"hinf", hinfToJson(designs.hinf)}};
+    ordered_json record{{"format_version", kFormatVersion},
+                        {"numerical_libraries", librariesToJson(designs.libraries)},
+                        {"hinf", hinfToJson(designs.hinf)}};
     record["dk_runs"] = ordered_json::array();
     for (const auto& run : designs.dkRuns) record["dk_runs"].push_back(dkRunToJson(run));
     record["reductions"] = ordered_json::array();
@@ -196,37 +262,27 @@ void writeDesignRecord(const RobustDesigns& designs, const std::filesystem::path
     for (const auto& c : designs.controllers) {
         lti::writeStateSpaceJson(c.controller, folder / controllerFile(c));
         record["controllers"].push_back({{"key", c.key}, {"title", c.title}, {"unit", c.unitName},
-                                         {"file", controllerFile(c)}, {"seconds", c.seconds},
-                                         {"model", nameOf(c.model, kModels)}});
+                                         {"file", controllerFile(c)}, {"model", nameOf(c.model, kModels)}});
     }
-    std::ofstream out(folder / kRecordFile);
-    out << record.dump(2) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + (folder / kRecordFile).string());
+    writeJsonFile(record, folder / kRecordFile);
+    writeJsonFile(runToJson(designs), folder / kRunFile);
 }
 
 RobustDesigns readDesignRecord(const std::filesystem::path& folder) {
     const std::filesystem::path file = folder / kRecordFile;
-    std::ifstream in(file);
-    if (!in) throw std::runtime_error("cannot read the robust designs' record " + file.string());
     RobustDesigns designs;
-    try {
-        const ordered_json record = ordered_json::parse(in);
-        if (record.at("format_version").get<int>() != kFormatVersion)
-            throw std::invalid_argument("format_version " + record.at("format_version").dump() + ", expected " +
-                                        std::to_string(kFormatVersion));
+    readJsonFile(file, [&](const ordered_json& record) {
+        designs.libraries = librariesFromJson(record.at("numerical_libraries"));
         hinfFromJson(record.at("hinf"), designs.hinf);
         for (const auto& run : record.at("dk_runs")) designs.dkRuns.push_back(dkRunFromJson(run));
         for (const auto& r : record.at("reductions")) designs.reductions.push_back(reductionFromJson(r));
         for (const auto& c : record.at("controllers"))
             designs.controllers.push_back({c.at("key").get<std::string>(), c.at("title").get<std::string>(),
                                            c.at("unit").get<std::string>(),
-                                           lti::readStateSpaceJson(folder / c.at("file").get<std::string>()),
-                                           number(c.at("seconds")), valueOf(c.at("model"), kModels)});
-    } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(file.string() + ": " + e.what());
-    } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(file.string() + ": " + e.what());
-    }
+                                           lti::readStateSpaceJson(folder / c.at("file").get<std::string>()), 0.0,
+                                           valueOf(c.at("model"), kModels)});
+    });
+    readJsonFile(folder / kRunFile, [&](const ordered_json& run) { runFromJson(run, designs); });
     const StudyController* hinf = designs.find("hinf");
     if (!hinf) throw std::invalid_argument(file.string() + ": no controller \"hinf\"");
     designs.hinf.controller = hinf->controller;

@@ -1,6 +1,7 @@
 #include "core/robust_problem/robust_designs.hpp"
 
 #include "core/robust/model_reduction.hpp"
+#include "core/robust/parallel_for.hpp"
 #include "core/robust_problem/generalized_plant.hpp"
 
 #include <algorithm>
@@ -75,6 +76,8 @@ RobustDesigns designRobustControllers(const lti::StateSpace& nominal, const robu
                                       const std::vector<double>& frequencies) {
     using Model = AccelerationModel;
     RobustDesigns d;
+    d.libraries = robust::numericalLibraries();
+    d.threads = robust::parallelThreads();
     d.hinf = robust_problem::designHinf(nominal);
     d.controllers.push_back({"hinf", "H-infinity", "", d.hinf.controller, d.hinf.seconds});
     using robust::DkMethod;

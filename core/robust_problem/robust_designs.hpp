@@ -9,9 +9,11 @@
 
 #include "core/robust_problem/order_reduction.hpp"
 #include "core/robust/dk_iteration.hpp"
+#include "core/robust/numerical_libraries.hpp"
 #include "core/robust_problem/cart_model.hpp"
 #include "core/robust_problem/hinf_design.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,10 @@ struct RobustDesigns {
     std::vector<ReducedDesign> reductions; // reduced (whole curve), reduced_force_terms
     // hinf, then each design that was made, in the order above
     std::vector<StudyController> controllers;
+    // The run's numerical libraries (the same from run to run on one machine) and the number of
+    // threads of its frequency sweeps (which changes no design, only the times).
+    robust::NumericalLibraries libraries;
+    std::size_t threads = 0;
 
     const StudyController* find(const std::string& key) const;
 };

@@ -6,11 +6,12 @@ target_link_libraries(avcosim-robust-design PRIVATE avcosim_robust_problem CLI11
 
 set(structure ${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf)
 set(design_dir ${CMAKE_CURRENT_BINARY_DIR}/designs)
-# One run gives the seven designs and their record (designs.json, which the robust study reads):
+# One run gives the seven designs and their record (designs.json and design_run.json, its threads
+# and times, which the robust study reads):
 # H-infinity; on Annex A's model and on the accelerations with their force terms, a complex DK
 # design, a mixed-mu design (D-G-K on Annex A's model, DK weighted towards mixed mu with the force
 # terms), and a truncation of the latter.
-set(design_files hinf mu_complex mu_mixed reduced mu_force_terms mu_mixed_force_terms reduced_force_terms designs)
+set(design_files hinf mu_complex mu_mixed reduced mu_force_terms mu_mixed_force_terms reduced_force_terms designs design_run)
 list(TRANSFORM design_files APPEND .json)
 list(TRANSFORM design_files PREPEND ${design_dir}/ OUTPUT_VARIABLE designs)
 # AVCOSIM_ROBUST_DESIGNS_FROM names the design folder of another build of the same commit (a

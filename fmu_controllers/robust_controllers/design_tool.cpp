@@ -1,9 +1,11 @@
 // avcosim-robust-design: designs the robust study's controllers on the structure given and writes
 // each in the LtiController format (inputs am2, am3; output u) as <key>.json in the output folder,
-// with designs.json, the record the robust study reads (design_record.hpp), which names the unit
-// each design is packed into. Run at build time to give each controller unit its default
-// resource; FMI-free.
+// with designs.json and design_run.json, the record the robust study reads (design_record.hpp),
+// which names the unit each design is packed into. --threads (else AVCOSIM_THREADS, else every
+// core) sets the threads of the frequency sweeps: the designs do not depend on it. Run at build
+// time to give each controller unit its default resource; FMI-free.
 #include "core/plant/structure_loader.hpp"
+#include "core/robust/parallel_for.hpp"
 #include "core/robust_problem/analysis_grid.hpp"
 #include "core/robust_problem/design_record.hpp"
 #include "core/robust_problem/generalized_plant.hpp"
@@ -12,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -51,6 +54,12 @@ void printDkLog(const robust::DkResult& dk) {
     std::printf("  DK stopped: %s\n", dk.stopReason.c_str());
 }
 
+void printLibraries(const robust::NumericalLibraries& l, std::size_t threads) {
+    std::printf("  BLAS %s, LAPACK %s, SLICOT %s, DSDP %s, libm %s (%s); %zu thread%s\n", l.blas.c_str(),
+                l.lapack.c_str(), l.slicot.c_str(), l.dsdp.c_str(), l.libm.c_str(),
+                l.fmaAndAvx2 ? "CPU with FMA and AVX2" : "CPU without FMA and AVX2", threads, threads == 1 ? "" : "s");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,11 +68,16 @@ int main(int argc, char** argv) {
     std::string structureFile, outputDir;
     app.add_option("--structure", structureFile, "URDF structure of the plant (robust_study.urdf)")->required();
     app.add_option("--output-dir", outputDir,
-                   "folder to write designs.json and <key>.json into (hinf, mu_complex, mu_mixed, reduced, "
+                   "folder to write designs.json, design_run.json and <key>.json into (hinf, mu_complex, mu_mixed, reduced, "
                    "mu_force_terms, mu_mixed_force_terms, reduced_force_terms)")
         ->required();
+    std::size_t threads = 0;
+    app.add_option("--threads", threads, "threads of the frequency sweeps (default: AVCOSIM_THREADS, else every core)")
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
     try {
+        robust::setParallelThreads(threads);
+        printLibraries(robust::numericalLibraries(), robust::parallelThreads());
         using robust_problem::AccelerationModel;
         const plant::Structure structure = plant::loadStructure(structureFile);
         const lti::StateSpace P = robust_problem::generalizedPlant(structure);

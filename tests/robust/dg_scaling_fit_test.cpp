@@ -3,6 +3,7 @@
 #include "core/lti/frequency_response.hpp"
 #include "core/robust/mu_lower_bound.hpp"
 #include "core/robust/mu_upper_bound.hpp"
+#include "tests/robust/bit_identical.hpp"
 #include "tests/robust/test_systems.hpp"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,22 @@ TEST(DgScalingFit, AdjustsDWhenAsked) {
     double spread = 0.0;
     for (const auto& d : joint.dFactors) spread = std::max(spread, (d.array().log().abs()).maxCoeff());
     EXPECT_GT(spread, 1e-3);
+}
+
+DgScaling fitOnThreads(const Sampled& s, std::size_t threads) {
+    const testing::ThreadCount count(threads);
+    return fitDgScaling(s.N, s.frequencies, s.real, 6, {0, 1, 2});
+}
+
+TEST(DgScalingFit, TheFitIsBitIdenticalOnOneAndThreeThreads) {
+    const Sampled s = sampled();
+    const DgScaling one = fitOnThreads(s, 1), three = fitOnThreads(s, 3);
+    EXPECT_TRUE(testing::sameBits(one.peak, three.peak)) << one.peak << " / " << three.peak;
+    ASSERT_EQ(one.h.size(), three.h.size());
+    for (std::size_t i = 0; i < one.h.size(); ++i) EXPECT_TRUE(testing::sameBits(one.h[i], three.h[i])) << "G " << i;
+    ASSERT_EQ(one.dFactors.size(), three.dFactors.size());
+    for (std::size_t k = 0; k < one.dFactors.size(); ++k)
+        EXPECT_TRUE(testing::sameBits(one.dFactors[k], three.dFactors[k])) << "D at frequency " << k;
 }
 
 TEST(DgScalingFit, RefusesBadInput) {

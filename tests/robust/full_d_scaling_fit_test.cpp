@@ -2,6 +2,7 @@
 
 #include "core/lti/frequency_response.hpp"
 #include "core/lti/stability.hpp"
+#include "tests/robust/bit_identical.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,22 @@ TEST(FullDScalingFit, TheReturnedSystemsAreStableInversesAndGiveTheReportedPeak)
     }
     EXPECT_NEAR(peak, fit.peak, 1e-9 * peak);
     EXPECT_LT(fit.peak, 0.8 * 1.02);
+}
+
+FullDScaling fitOnThreads(std::size_t threads) {
+    const testing::ThreadCount count(threads);
+    const std::vector<double> w = grid();
+    return fitFullDScaling(similarToSmallMatrices(w), w, {{0, 2}}, {0.1, 10.0});
+}
+
+TEST(FullDScalingFit, TheFitIsBitIdenticalOnOneAndThreeThreads) {
+    const FullDScaling one = fitOnThreads(1), three = fitOnThreads(3);
+    EXPECT_TRUE(testing::sameBits(one.peak, three.peak)) << one.peak << " / " << three.peak;
+    ASSERT_EQ(one.factors.size(), three.factors.size());
+    for (std::size_t b = 0; b < one.factors.size(); ++b) {
+        EXPECT_TRUE(testing::sameBits(one.factors[b], three.factors[b]));
+        EXPECT_TRUE(testing::sameBits(one.inverses[b], three.inverses[b]));
+    }
 }
 
 TEST(FullDScalingFit, NoBlocksLeaveThePeak) {

@@ -5,6 +5,19 @@ target_compile_definitions(robust_problem_test PRIVATE
   ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf")
 add_test(NAME robust_study.problem COMMAND robust_problem_test)
 
+# The designs on 1 and 2 threads, twice: bit-identical.
+add_executable(robust_reproducible_test reproducible_design_test.cpp)
+target_link_libraries(robust_reproducible_test PRIVATE avcosim_robust_problem GTest::gtest_main)
+target_compile_definitions(robust_reproducible_test PRIVATE
+  ROBUST_STUDY_URDF="${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf")
+add_test(NAME robust_study.reproducible COMMAND robust_reproducible_test)
+# A thread count that is not a positive integer is refused before any design starts.
+add_test(NAME robust_study.threads_variable_refused
+  COMMAND avcosim-robust-design --structure ${AVCOSIM_PLANT_RESOURCE_DIR}/robust_study.urdf
+          --output-dir ${CMAKE_CURRENT_BINARY_DIR}/refused_designs)
+set_tests_properties(robust_study.threads_variable_refused PROPERTIES ENVIRONMENT AVCOSIM_THREADS=two
+  PASS_REGULAR_EXPRESSION "AVCOSIM_THREADS=\"two\": the number of threads must be a positive integer")
+
 # The sampled plants are closed with the H-infinity design and with the packed mu designs.
 add_executable(robust_sampling_test sampled_robustness_test.cpp dk_design_test.cpp full_scaling_peak_test.cpp)
 target_link_libraries(robust_sampling_test PRIVATE avcosim_robust_problem GTest::gtest_main)

@@ -1,5 +1,6 @@
 // The robust designs' record: every figure and controller written reads back exactly (infinite
-// and NaN figures included), and a missing or malformed record is refused with the file named.
+// and NaN figures included), the times and threads stay out of designs.json, and a missing or
+// malformed record is refused with the file named.
 #include "core/lti/state_space_json.hpp"
 #include "core/robust_problem/design_record.hpp"
 
@@ -63,6 +64,10 @@ RobustDesigns sampleDesigns() {
     d.controllers = {{"hinf", "H-infinity", "HinfController", d.hinf.controller, d.hinf.seconds},
                      {"mu_mixed", "mixed mu (D-G-K)", "MixedMuController", controller(2.5, 4), 99.5,
                       AccelerationModel::WithForceTerms}};
+    d.libraries = {.blas = "/usr/lib/libblas.so.3.11.0", .lapack = "/usr/lib/liblapack.so.3.11.0",
+                   .slicot = "/usr/lib/libslicot.so.0.0", .dsdp = "/usr/lib/libdsdp-5.8gf.so",
+                   .libm = "/usr/lib/libm.so.6", .fmaAndAvx2 = true};
+    d.threads = 2;
     return d;
 }
 
@@ -143,6 +148,39 @@ TEST_F(DesignRecordTest, EveryFigureAndControllerReadsBackExactly) {
     EXPECT_EQ(read.controllers[1].model, AccelerationModel::WithForceTerms);
     EXPECT_EQ(read.controllers[1].seconds, 99.5);
     expectSameSystem(read.controllers[1].controller, written.controllers[1].controller);
+
+    EXPECT_EQ(read.libraries.blas, written.libraries.blas);
+    EXPECT_EQ(read.libraries.lapack, written.libraries.lapack);
+    EXPECT_EQ(read.libraries.slicot, written.libraries.slicot);
+    EXPECT_EQ(read.libraries.dsdp, written.libraries.dsdp);
+    EXPECT_EQ(read.libraries.libm, written.libraries.libm);
+    EXPECT_TRUE(read.libraries.fmaAndAvx2);
+    EXPECT_EQ(read.threads, 2u);
+}
+
+std::string contents(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Two runs of the same designs differ in their times and may differ in their threads: designs.json
+// and the controllers stay byte-identical, design_run.json takes the difference.
+TEST_F(DesignRecordTest, TimesAndThreadsStayOutOfTheDesignFiles) {
+    RobustDesigns designs = sampleDesigns();
+    writeDesignRecord(designs, folder_ / "first");
+    designs.threads = 1;
+    designs.hinf.seconds = 0.5;
+    designs.dkRuns[0].seconds = 120.0;
+    designs.dkRuns[0].result.log[1].seconds = 31.0;
+    for (auto& c : designs.controllers) c.seconds += 1.0;
+    writeDesignRecord(designs, folder_ / "second");
+    for (const char* file : {"designs.json", "hinf.json", "mu_mixed.json"})
+        EXPECT_EQ(contents(folder_ / "first" / file), contents(folder_ / "second" / file)) << file;
+    EXPECT_NE(contents(folder_ / "first" / "design_run.json"), contents(folder_ / "second" / "design_run.json"));
+    const RobustDesigns read = readDesignRecord(folder_ / "second");
+    EXPECT_EQ(read.threads, 1u);
+    EXPECT_EQ(read.dkRuns[0].result.log[1].seconds, 31.0);
+    EXPECT_EQ(read.controllers[0].seconds, designs.controllers[0].seconds);
 }
 
 TEST_F(DesignRecordTest, AMissingRecordIsRefusedWithItsPath) {
@@ -154,9 +192,11 @@ TEST_F(DesignRecordTest, AMissingRecordIsRefusedWithItsPath) {
     }
 }
 
-// Rewrites designs.json with `from` replaced by `to` and expects the read to fail naming `expected`.
-void expectRefused(const fs::path& folder, const std::string& from, const std::string& to, const std::string& expected) {
-    const fs::path file = folder / "designs.json";
+// Rewrites `record` (designs.json, design_run.json) with `from` replaced by `to` and expects the read
+// to fail naming that file and `expected`.
+void expectRefused(const fs::path& folder, const std::string& from, const std::string& to, const std::string& expected,
+                   const char* record = "designs.json") {
+    const fs::path file = folder / record;
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     in.close();
@@ -179,11 +219,18 @@ TEST_F(DesignRecordTest, AMalformedRecordIsRefusedNamingTheFault) {
     writeDesignRecord(designs, folder_);
     expectRefused(folder_, "\"with_force_terms\"", "\"sideways\"", "unknown value \"sideways\"");
     writeDesignRecord(designs, folder_);
-    expectRefused(folder_, "\"format_version\": 1", "\"format_version\": 2", "format_version 2");
+    expectRefused(folder_, "\"format_version\": 2", "\"format_version\": 3", "format_version 3");
     writeDesignRecord(designs, folder_);
     expectRefused(folder_, "\"mu_upper\": \"inf\"", "\"mu_upper\": \"infinite\"", "not a number: \"infinite\"");
     writeDesignRecord(designs, folder_);
     expectRefused(folder_, "\"stop_reason\"", "\"stop_cause\"", "stop_reason");
+    writeDesignRecord(designs, folder_);
+    expectRefused(folder_, "\"blas\"", "\"basic\"", "blas");
+    writeDesignRecord(designs, folder_);
+    expectRefused(folder_, "\"mu_mixed\": {", "\"mu_mix\": {", "mu_mixed", "design_run.json");
+    writeDesignRecord(designs, folder_);
+    expectRefused(folder_, "\"step_seconds\": [\n        3.5,", "\"step_seconds\": [", "1 step times for 2 steps",
+                  "design_run.json");
 }
 
 TEST_F(DesignRecordTest, ARecordWithoutTheHinfControllerIsRefused) {

@@ -93,7 +93,8 @@ RobustProblem setUpProblem(const std::filesystem::path& folder) {
 robust_problem::RobustDesigns copyDesignRecord(const std::filesystem::path& designFolder,
                                                const std::filesystem::path& folder) {
     robust_problem::RobustDesigns designs = robust_problem::readDesignRecord(designFolder);
-    std::filesystem::copy_file(designFolder / "designs.json", folder / "designs.json");
+    for (const char* record : {"designs.json", "design_run.json"})
+        std::filesystem::copy_file(designFolder / record, folder / record);
     for (const auto& run : designs.dkRuns) writeDkLog(run.result, folder / run.logFile);
     for (const auto& reduction : designs.reductions) writeReductionCurve(reduction.curve, folder / reduction.curveFile);
     return designs;
