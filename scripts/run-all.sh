@@ -10,4 +10,6 @@ for study in $("$avcosim" study --list); do
   echo "== study $study"
   "$avcosim" study "$study" --output "$results"
 done
-echo "Results in $results (each study: report.md, metrics.json, CSV, plots)"
+echo "== campaign"
+"$avcosim" campaign --output "$results/campaign"
+echo "Results in $results (each study: report.md, metrics.json, CSV, plots; campaign/: campaign.json, summary.md)"
