@@ -108,4 +108,9 @@ avcosim_require(GTest_FOUND "GoogleTest" libgtest-dev)
 find_package(benchmark QUIET)
 avcosim_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
 
+# MPI (Open MPI): the campaign's processes; mpiexec runs the campaign's tests on two ranks.
+find_package(MPI QUIET COMPONENTS C)
+avcosim_require(MPI_C_FOUND "MPI (Open MPI)" libopenmpi-dev)
+avcosim_require(MPIEXEC_EXECUTABLE "mpirun (Open MPI)" openmpi-bin)
+
 find_package(Threads REQUIRED)

@@ -26,8 +26,9 @@ add_library(avcosim_master STATIC
 target_link_libraries(avcosim_master PUBLIC avcosim_master_base avcosim_importer)
 
 add_subdirectory(studies)
+add_subdirectory(campaign)
 
 add_executable(avcosim cli/main.cpp cli/unit_fault_report.cpp)
-target_link_libraries(avcosim PRIVATE avcosim_studies CLI11::CLI11)
+target_link_libraries(avcosim PRIVATE avcosim_studies avcosim_campaign CLI11::CLI11)
 # The studies run the units packed in the build tree: building avcosim builds them.
 add_dependencies(avcosim fmus)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libsundials-dev liburdfdom-dev libtinyxml2-dev libzip-dev
   libslicot-dev libdsdp-dev liblapack-dev libblas-dev
   nlohmann-json3-dev libcli11-dev libfftw3-dev
+  openmpi-bin libopenmpi-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox libxml2-utils zip unzip
   clang libclang-rt-14-dev

@@ -1,8 +1,9 @@
-// avcosim: runs FMI 2.0 co-simulation units, SSP systems of them, and the named studies.
+// avcosim: runs FMI 2.0 co-simulation units, SSP systems of them, the named studies and the campaign.
 // Every failure ends with one line "avcosim: error: ..." on stderr and exit code 1; what was
 // recorded before the failure stays in the CSV. A unit that crashes or (with --timeout) hangs
 // ends the run the same way, see cli/unit_fault_report.hpp; after a crash the exit status is the
 // signal's.
+#include "master/campaign/campaign_command.hpp"
 #include "master/cli/unit_fault_report.hpp"
 #include "master/stepping/run_requests.hpp"
 #include "master/studies/study_registry.hpp"
@@ -84,12 +85,16 @@ int run(int argc, char** argv) {
     study->add_option("--output", studyOutput, "results folder");
     study->add_flag("--list", list, "print the names of the studies");
 
+    avcosim::campaign::CampaignCommand campaign;
+    campaign.add(app);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
 
+    if (campaign.chosen()) return campaign.run();
     if (*simulate) {
         std::vector<SsdParameter> startValues;
         for (const auto& s : starts) startValues.push_back(parseStartValue(s));

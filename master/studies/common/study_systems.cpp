@@ -4,15 +4,20 @@
 
 namespace avcosim::master {
 
-SsdComponent adaptivePlant(std::int64_t noiseSeed) {
+ThreeCartPlantSettings adaptivePlantSettings(std::int64_t noiseSeed) {
+    return {.structure = "adaptive_study", .sensorNoiseStd = kSensorNoiseStd, .noiseSeed = noiseSeed};
+}
+
+SsdComponent plantUnit(const ThreeCartPlantSettings& settings) {
     using C = ConnectorKind;
     const auto real = SsdType::Real;
-    ThreeCartPlantSettings plant{.structure = "adaptive_study", .sensorNoiseStd = kSensorNoiseStd, .noiseSeed = noiseSeed};
     return {"plant",
             packedFmu("ThreeCartPlant").string(),
             {{"u", C::Input, real}, {"d", C::Input, real}, {"am1", C::Output, real}, {"am2", C::Output, real}},
-            parameterBindings(plant)};
+            parameterBindings(settings)};
 }
+
+SsdComponent adaptivePlant(std::int64_t noiseSeed) { return plantUnit(adaptivePlantSettings(noiseSeed)); }
 
 SsdComponent disturbanceUnit(const DisturbanceSourceSettings& settings) {
     return {"disturbance",

@@ -17,8 +17,14 @@ inline constexpr double kSensorNoiseStd = 1e-3;
 // The colouring of the disturbance force (Annex B2: Wdist = 8/(s + 10), rad/s).
 inline constexpr double kWdistGain = 8.0, kWdistPole = 10.0;
 
-// The ThreeCartPlant unit named "plant", structure adaptive_study (exact ZOH integration, the
-// plant being linear), accelerometer noise kSensorNoiseStd from noiseSeed; connectors u, d, am1, am2.
+// The settings of the adaptive-study plant unit: structure adaptive_study (exact ZOH integration,
+// the plant being linear), accelerometer noise kSensorNoiseStd from noiseSeed.
+ThreeCartPlantSettings adaptivePlantSettings(std::int64_t noiseSeed);
+
+// The ThreeCartPlant unit named "plant" with these settings; connectors u, d, am1, am2.
+SsdComponent plantUnit(const ThreeCartPlantSettings& settings);
+
+// plantUnit(adaptivePlantSettings(noiseSeed)).
 SsdComponent adaptivePlant(std::int64_t noiseSeed);
 
 // The DisturbanceSource unit named "disturbance"; connector d.

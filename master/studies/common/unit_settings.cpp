@@ -88,7 +88,8 @@ std::vector<SsdParameter> parameterBindings(const ThreeCartPlantSettings& s) {
         .realIfGiven("actuatorPole", s.actuatorPole)
         .realIfGiven("inputDelay", s.inputDelay);
     if (s.delayBufferLength) b.integer("delayBufferLength", *s.delayBufferLength);
-    // Spring i's stiffness and damping are the unit's k<i> and b<i>.
+    // Cart i's mass is the unit's m<i>; spring i's stiffness and damping are its k<i> and b<i>.
+    for (std::size_t i = 0; i < s.cartMass.size(); ++i) b.real(numbered("m", i + 1), s.cartMass[i]);
     for (std::size_t i = 0; i < s.springStiffness.size(); ++i) b.real(numbered("k", i + 1), s.springStiffness[i]);
     for (std::size_t i = 0; i < s.springDamping.size(); ++i) b.real(numbered("b", i + 1), s.springDamping[i]);
     b.realIfGiven("sensorNoiseStd", s.sensorNoiseStd);

@@ -30,6 +30,7 @@ struct ThreeCartPlantSettings {
     std::optional<double> actuatorGain{}, actuatorPole{};  // actuator gain / (s + pole)
     std::optional<double> inputDelay{};                // s, on u
     std::optional<std::int64_t> delayBufferLength{};   // steps the delay buffer can span
+    std::vector<double> cartMass{};                    // kg, cart i of the structure file (m1, m2, ...)
     std::vector<double> springStiffness{};             // N/m, spring i of the structure file (k1, k2, ...)
     std::vector<double> springDamping{};               // N s/m, damper i (b1, b2, ...)
     std::optional<double> sensorNoiseStd{};            // m/s^2, each accelerometer's white noise

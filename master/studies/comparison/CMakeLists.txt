@@ -2,6 +2,7 @@
 add_library(avcosim_study_comparison STATIC
   disturbance_cases.cpp
   compared_controllers.cpp
+  contenders.cpp
   comparison_run.cpp
   control_scores.cpp
   controller_step_timing.cpp

@@ -12,11 +12,17 @@ namespace avcosim::master::comparison {
 RunRecord runComparison(const std::filesystem::path& folder, const std::string& tag,
                         const DisturbanceCase& disturbance, const ComparedController* controller, double stopTime,
                         std::int64_t noiseSeed) {
+    return runComparison(folder, tag, disturbance, controller, stopTime, adaptivePlant(noiseSeed));
+}
+
+RunRecord runComparison(const std::filesystem::path& folder, const std::string& tag,
+                        const DisturbanceCase& disturbance, const ComparedController* controller, double stopTime,
+                        const SsdComponent& plant) {
     SystemDescription system;
     system.name = tag;
     system.folder = folder;
     // Plant first in element order: Gauss-Seidel breaks the plant <-> controller cycle there.
-    system.components = {adaptivePlant(noiseSeed), disturbance.source};
+    system.components = {plant, disturbance.source};
     system.connections = {{"disturbance", "d", "plant", "d"}};
     std::vector<std::string> recorded{"plant.am1", "plant.am2", "plant.fs", "disturbance.d"};
     if (controller) {

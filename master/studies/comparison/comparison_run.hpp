@@ -28,4 +28,10 @@ RunRecord runComparison(const std::filesystem::path& folder, const std::string& 
                         const DisturbanceCase& disturbance, const ComparedController* controller, double stopTime,
                         std::int64_t noiseSeed);
 
+// The same on another plant unit named "plant" with connectors u, d, am1, am2 (a variation of the
+// adaptive-study plant: study_systems.hpp plantUnit), which also sets the sensor noise.
+RunRecord runComparison(const std::filesystem::path& folder, const std::string& tag,
+                        const DisturbanceCase& disturbance, const ComparedController* controller, double stopTime,
+                        const SsdComponent& plant);
+
 }  // namespace avcosim::master::comparison

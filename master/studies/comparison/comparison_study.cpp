@@ -1,18 +1,12 @@
 #include "master/studies/comparison/comparison_study.hpp"
 
-#include "core/adaptive/fir_file.hpp"
 #include "core/adaptive/study_sample_rate.hpp"
-#include "core/comparison_design/sampled_loop.hpp"
 #include "core/comparison_design/wideband_hinf_design.hpp"
-#include "core/lti/state_space_json.hpp"
-#include "core/plant/linear_models.hpp"
-#include "core/plant/structure_loader.hpp"
 #include "core/signal/metrics.hpp"
 #include "core/signal/welch_psd.hpp"
 #include "master/studies/common/fir_response.hpp"
-#include "master/studies/common/fmu_locator.hpp"
-#include "master/studies/common/plant_paths.hpp"
 #include "master/studies/common/study_report.hpp"
+#include "master/studies/comparison/contenders.hpp"
 #include "master/studies/comparison/control_scores.hpp"
 #include "master/studies/comparison/controller_step_timing.hpp"
 
@@ -31,9 +25,6 @@ constexpr double kStopTime = 30.0;
 // Both controllers run from the start; the first 10 s hold the plant's and the filter's transients.
 constexpr double kEnableTime = 0.0;
 constexpr Window kWindow{10.0, kStopTime};
-// Exact responses of the plant model, long enough to hold > 99.9 % of every path's energy (the
-// paths ring for about 1850 taps): no truncation error in the adaptive filter's models.
-constexpr std::size_t kPathTaps = 2400;
 constexpr std::size_t kPsdSegment = 4096;
 constexpr std::uint64_t kTonesSeed = 2015, kColouredSeed = 8;
 // Further draws of each disturbance (tones, noise sequence), scored by attenuation only, to tell
@@ -75,30 +66,7 @@ struct Outcome {
     std::string csv;
 };
 
-struct Design {
-    comparison_design::WidebandHinfDesign hinf;
-    double sampledLoopRadius = 0.0;
-    std::string controllerFile;
-};
-
-Design designRobust(const plant::Structure& structure, const std::filesystem::path& folder,
-                    const comparison_design::WidebandWeights& weights) {
-    Design d;
-    d.hinf = comparison_design::designWidebandHinf(structure, weights);
-    d.sampledLoopRadius = comparison_design::sampledLoopSpectralRadius(
-        plant::plantModel(structure), "u", {"a1", "a2"}, d.hinf.controller, kH);
-    d.controllerFile = (folder / "robust_controller.json").string();
-    lti::writeStateSpaceJson(d.hinf.controller, d.controllerFile);
-    return d;
-}
-
-std::string pathFile(const std::filesystem::path& folder, const std::string& key, const std::vector<double>& taps) {
-    const auto file = folder / (key + "_exact.json");
-    adaptive::writeFirFile(file, {taps, kFs});
-    return file.string();
-}
-
-std::string weightsParagraph(const comparison_design::WidebandWeights& w, const Design& d) {
+std::string weightsParagraph(const comparison_design::WidebandWeights& w, const RobustDesign& d) {
     return "Robust controller: nominal H-infinity design for the adaptive-study plant (plant::plantModel of "
            "adaptive_study.urdf, the model the plant unit integrates exactly), built with core/lti connect and "
            "synthesised with core/robust hinfSynthesis. It measures am1 and am2, the two accelerometers the RLS "
@@ -138,31 +106,13 @@ std::string winner(const std::map<std::string, Outcome>& byController) {
                : "robust";
 }
 
-// The two controllers as units, and what they were made from.
-struct Contenders {
-    Design design;
-    PathEstimates paths;  // the RLS filter's secondary and coupling models
-    ComparedController robust, adaptive;
-};
-
-Contenders designContenders(const std::filesystem::path& folder, const comparison_design::WidebandWeights& weights) {
-    const plant::Structure structure = plant::loadStructure(plantStructureFile("adaptive_study"));
-    Design design = designRobust(structure, folder, weights);
-    PathEstimates paths{trueImpulseResponse(plantPath("secondary"), kPathTaps),
-                        trueImpulseResponse(plantPath("coupling"), kPathTaps)};
-    ComparedController robust = robustController(design.controllerFile, kEnableTime);
-    ComparedController adaptive = adaptiveController(pathFile(folder, "secondary", paths.secondary),
-                                                     pathFile(folder, "coupling", paths.coupling), kEnableTime);
-    return {std::move(design), std::move(paths), std::move(robust), std::move(adaptive)};
-}
-
 void figure(StudyReport& report, std::string name, double value, std::string unit, std::string what,
             std::vector<std::string> sources, Window w = kWindow) {
     report.addFigure({std::move(name), value, std::move(unit), std::move(what), std::move(sources), w.from, w.to});
 }
 
 // The robust design's figures and the cost of a clock read, which no recorded run is behind.
-void addDesignFigures(StudyReport& report, const Design& design) {
+void addDesignFigures(StudyReport& report, const RobustDesign& design) {
     const Window none{0.0, 0.0};
     const auto& synthesis = design.hinf.synthesis;
     figure(report, "hinf_gamma", synthesis.gamma, "", "optimal H-infinity level achieved and verified", {}, none);
@@ -306,7 +256,7 @@ void describeSetup(StudyReport& report, const std::vector<DisturbanceCase>& dist
         ", forgetting factor " + format(rlsCase().forgettingFactor, "%g") + ", initial inverse covariance " +
         format(rlsCase().initialInverseCovariance, "%g") + ", modified filtered-reference form), reference am1, "
         "error am2, with feedback-coupling compensation. Its secondary-path (u -> am2) and coupling (u -> am1) "
-        "models are the plant model's exact 1600 Hz impulse responses, " + std::to_string(kPathTaps) +
+        "models are the plant model's exact 1600 Hz impulse responses, " + std::to_string(kExactPathTaps) +
         " taps (secondary_exact.json, coupling_exact.json), not identified estimates: the comparison then "
         "measures the algorithms, not the identification error.");
     report.addParagraph(
@@ -367,7 +317,7 @@ void describeVerdict(StudyReport& report, const std::vector<DisturbanceCase>& di
 void runComparisonStudy(const std::filesystem::path& folder) {
     StudyReport report(folder, "comparison: best robust (H-infinity) vs best adaptive (RLS) on the wide-band plant");
     const comparison_design::WidebandWeights weights;
-    const Contenders contenders = designContenders(folder, weights);
+    const Contenders contenders = designContenders(folder, weights, kEnableTime);
     addDesignFigures(report, contenders.design);
 
     const DisturbanceCase periodic = periodicDisturbance(kTonesSeed);
