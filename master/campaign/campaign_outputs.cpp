@@ -2,6 +2,7 @@
 
 #include "master/campaign/campaign_cases.hpp"
 #include "master/campaign/controller_statistics.hpp"
+#include "master/campaign/run_stability.hpp"
 #include "master/studies/common/fir_response.hpp"
 #include "master/studies/common/gnuplot_plot.hpp"
 
@@ -107,10 +108,15 @@ std::string writeCdfPlot(const std::filesystem::path& folder, const std::vector<
     plot.xLabel = "attenuation against the open loop [dB]";
     for (const ControllerStatistics& s : statistics) {
         if (s.attenuationDb.empty()) continue;
-        std::vector<double> fraction(s.attenuationDb.size());
-        for (std::size_t i = 0; i < fraction.size(); ++i) fraction[i] = double(i + 1) / double(s.plants);
+        // The empirical CDF as a staircase: each value steps the fraction up by one plant.
+        std::vector<double> attenuation, fraction;
+        for (std::size_t i = 0; i < s.attenuationDb.size(); ++i) {
+            attenuation.insert(attenuation.end(), 2, s.attenuationDb[i]);
+            fraction.push_back(double(i) / double(s.plants));
+            fraction.push_back(double(i + 1) / double(s.plants));
+        }
         const auto csv = folder / ("attenuation_cdf_" + seriesName(s) + ".csv");
-        master::writeColumns(csv, "attenuation_db", s.attenuationDb, {{"fraction", fraction}});
+        master::writeColumns(csv, "attenuation_db", attenuation, {{"fraction", fraction}});
         plot.series.push_back({csv, "fraction", seriesName(s)});
     }
     if (plot.series.empty()) return "No plot: no controller has an attenuation on any plant.";
@@ -133,7 +139,8 @@ void writeSummary(const std::filesystem::path& folder, const CampaignRecord& rec
        << format(100 * kRanges.mass, "%g") << " %, actuator gain +-" << format(100 * kRanges.actuatorGain, "%g")
        << " % and pole +-" << format(100 * kRanges.actuatorPole, "%g") << " %, input delay 0 to "
        << kRanges.maxDelaySamples << " sample. Stable: the run ended without error, every value finite, and the RMS "
-       << "of am2 over the window's second half at most twice that over its first half. Attenuation: 10 log10(var "
+       << "of am2 over the window's second half at most " << format(kGrowthLimit, "%g")
+       << " times that over its first half. Attenuation: 10 log10(var "
        << "open / var closed) of am2 against the open loop of the same plant, disturbance and sensor noise, over the "
        << "plants where both runs are stable.\n\n"
        << "| controller | disturbance | stable | unstable | failed | attenuation median [5th, 95th pct] | "

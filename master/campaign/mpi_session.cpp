@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <exception>
 #include <stdexcept>
 #include <thread>
 

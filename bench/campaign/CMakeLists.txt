@@ -1,0 +1,6 @@
+if(TARGET avcosim_campaign)
+  add_executable(campaign_bench campaign_bench.cpp)
+  target_link_libraries(campaign_bench PRIVATE benchmark::benchmark)
+  target_compile_definitions(campaign_bench PRIVATE AVCOSIM_EXE="$<TARGET_FILE:avcosim>" MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(campaign_bench avcosim)
+endif()
