@@ -20,10 +20,10 @@ extern char** environ;
 namespace {
 
 constexpr int kPlants = 8;
-constexpr const char* kStopTime = "10";
+constexpr const char* kStopTime = "30";  // the default campaign's cases
 constexpr int kCases = kPlants * 6;  // 3 controllers (open loop included) x 2 disturbances
 
-std::map<int, double> casesPerSecond;  // by process count
+std::map<int, double> casesPerSecond, cpuPerCase;  // by process count
 
 // CPU seconds of the children waited for so far (mpirun and, through it, its ranks).
 double childrenCpuSeconds() {
@@ -65,7 +65,8 @@ void BM_Campaign(benchmark::State& state) {
         state.counters["cases_per_s"] = kCases / seconds;
         state.counters["s_per_case"] = seconds / kCases;
         // CPU per case: what the cases cost whatever else the machine runs.
-        state.counters["cpu_s_per_case"] = (childrenCpuSeconds() - cpuBefore) / kCases;
+        cpuPerCase[processes] = (childrenCpuSeconds() - cpuBefore) / kCases;
+        state.counters["cpu_s_per_case"] = cpuPerCase[processes];
     }
     std::filesystem::remove_all(folder);
 }
@@ -77,8 +78,11 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    if (casesPerSecond.contains(1) && casesPerSecond.contains(2))
+    if (casesPerSecond.contains(1) && casesPerSecond.contains(2)) {
         std::printf("campaign of %d cases: %.2f cases/s on 1 process, %.2f on 2, parallel efficiency %.0f %%\n", kCases,
                     casesPerSecond[1], casesPerSecond[2], 100.0 * casesPerSecond[2] / (2.0 * casesPerSecond[1]));
+        std::printf("CPU per case: %.3f s on 1 process, %.3f s on 2 (the work's efficiency %.0f %%)\n", cpuPerCase[1],
+                    cpuPerCase[2], 100.0 * cpuPerCase[1] / cpuPerCase[2]);
+    }
     return 0;
 }

@@ -6,6 +6,7 @@
 #include "master/studies/common/fir_response.hpp"
 #include "master/studies/common/gnuplot_plot.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -68,9 +69,15 @@ nlohmann::ordered_json statisticsJson(const CampaignRecord& record, const Contro
               {"rerun", rerunCommand(record.settings, s.worstCase)}}}};
 }
 
+// A unit's error carries its log lines: one line for a table row or a list item.
+std::string oneLine(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
+}
+
 std::string csvQuoted(const std::string& text) {
     std::string q = "\"";
-    for (const char ch : text) q += ch == '"' ? std::string("\"\"") : std::string(1, ch == '\n' ? ' ' : ch);
+    for (const char ch : oneLine(text)) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
     return q + "\"";
 }
 
@@ -167,7 +174,7 @@ void writeSummary(const std::filesystem::path& folder, const CampaignRecord& rec
         if (listed <= 20) {
             const CaseKey key = caseKey(r.index);
             md << "- case " << r.index << " (plant " << key.plant << ", " << kDisturbances[key.disturbance] << ", "
-               << kControllers[key.controller] << "): " << caseStatusName(r.status) << ": " << r.message << "\n";
+               << kControllers[key.controller] << "): " << caseStatusName(r.status) << ": " << oneLine(r.message) << "\n";
         }
     }
     if (listed) md << "\n" << listed << " cases not stable, " << failed << " of them failed.\n\n";
