@@ -7,6 +7,7 @@
 #include "master/studies/common/gnuplot_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -132,6 +133,42 @@ std::string writeCdfPlot(const std::filesystem::path& folder, const std::vector<
            "stable; attenuation_cdf_<controller>_<disturbance>.csv holds its points.";
 }
 
+// One scatter per sampled parameter, attenuation against the parameter's value, in
+// attenuation_vs/ (the CSV, one row per plant with NaN where a plant has no attenuation, and the
+// PNG); returns the lines for summary.md.
+std::string writeParameterPlots(const std::filesystem::path& folder, const CampaignRecord& record,
+                                const std::vector<ControllerStatistics>& statistics) {
+    const auto subfolder = folder / "attenuation_vs";
+    std::filesystem::create_directories(subfolder);
+    std::vector<nlohmann::ordered_json> parameters;
+    for (const PlantSample& p : record.plants) parameters.push_back(toJson(p));
+    const nlohmann::ordered_json nominal = toJson(record.nominal);
+    std::string lines;
+    for (const auto& [name, nominalValue] : nominal.items()) {
+        std::vector<double> values;
+        for (const auto& p : parameters) values.push_back(p.at(name).get<double>());
+        std::vector<std::pair<std::string, std::vector<double>>> columns;
+        for (const ControllerStatistics& s : statistics) {
+            std::vector<double> attenuation;
+            for (std::size_t p = 0; p < record.plants.size(); ++p) {
+                const std::size_t index = (p * kDisturbances.size() + s.disturbance) * kControllers.size() + s.controller;
+                attenuation.push_back(attenuationDb(record.results, index).value_or(std::nan("")));
+            }
+            columns.push_back({seriesName(s), std::move(attenuation)});
+        }
+        const auto csv = subfolder / (name + ".csv");
+        master::writeColumns(csv, name, values, columns);
+        master::TimePlot plot{subfolder / (name + ".png"), "attenuation of am2 against " + name, "attenuation [dB]"};
+        plot.xLabel = name + " (nominal " + format(nominalValue.get<double>(), "%g") + ")";
+        plot.points = true;
+        for (const auto& [series, values] : columns) plot.series.push_back({csv, series, series});
+        const auto failure = master::drawTimePlot(plot);
+        lines += failure ? "- " + name + ": not drawn: " + *failure + "\n"
+                         : "- [" + name + "](attenuation_vs/" + name + ".png)\n";
+    }
+    return "Attenuation against each sampled parameter (a dot per plant with both runs stable):\n\n" + lines;
+}
+
 void writeSummary(const std::filesystem::path& folder, const CampaignRecord& record,
                   const std::vector<ControllerStatistics>& statistics, const CampaignThroughput& throughput) {
     const CampaignSettings& settings = record.settings;
@@ -178,7 +215,7 @@ void writeSummary(const std::filesystem::path& folder, const CampaignRecord& rec
         }
     }
     if (listed) md << "\n" << listed << " cases not stable, " << failed << " of them failed.\n\n";
-    md << writeCdfPlot(folder, statistics) << "\n\n";
+    md << writeCdfPlot(folder, statistics) << "\n\n" << writeParameterPlots(folder, record, statistics) << "\n";
     md << "This run: " << throughput.casesRun << " cases on " << throughput.processes << " process"
        << (throughput.processes == 1 ? "" : "es") << " in " << format(throughput.seconds, "%.1f") << " s ("
        << format(throughput.seconds > 0 ? double(throughput.casesRun) / throughput.seconds : 0.0, "%.2f")

@@ -7,7 +7,8 @@
 //  - cases.csv: one row per case (status, attenuation, figures, wall-clock seconds, the plant's
 //    parameters, the message);
 //  - summary.md: the statistics as a table, the failed cases, the run's throughput;
-//  - attenuation_cdf.png (gnuplot, with its .gp script) from attenuation_cdf_<controller>_<disturbance>.csv.
+//  - attenuation_cdf.png (gnuplot, with its .gp script) from attenuation_cdf_<controller>_<disturbance>.csv;
+//  - attenuation_vs/<parameter>.png: the attenuation of every plant against each sampled parameter.
 #pragma once
 
 #include "master/campaign/campaign_settings.hpp"

@@ -45,7 +45,7 @@ std::optional<std::string> drawTimePlot(const TimePlot& plot) {
         const int column = columnNumber(s.csv, s.column);
         if (column == 0) return "no column '" + s.column + "' in " + s.csv.string();
         script << (i ? ", " : "") << quoted(s.csv.string()) << " using 1:" << column
-               << " every ::1 with lines title " << quoted(s.title);
+               << " every ::1 with " << (plot.points ? "points pt 7 ps 0.6" : "lines") << " title " << quoted(s.title);
     }
     script << "\n";
 

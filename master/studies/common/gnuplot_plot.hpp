@@ -22,6 +22,7 @@ struct TimePlot {
     double from = 0.0, to = 0.0;  // abscissa window; from >= to: the whole range of the data
     std::string xLabel = "time [s]";
     bool logX = false, logY = false;
+    bool points = false;  // a dot per row (a scatter) instead of lines through them; NaN rows are skipped
 };
 
 // Draws the plot; returns the reason when it could not (gnuplot missing or failing, unknown
