@@ -12,6 +12,7 @@ if(TARGET avcosim_campaign)
     MPIEXEC="${MPIEXEC_EXECUTABLE}" AVCOSIM_FMU_DIR="${AVCOSIM_FMU_DIR}")
   add_dependencies(campaign_runs_test avcosim)
   foreach(check OneProcessAndTwoWriteTheSameCampaign ResumingAfterAKillGivesTheSameCampaign
+                ResumingInOneProcessAfterATwoProcessRunWasStoppedGivesTheSameCampaign
                 ResumingAfterATruncatedResultsFileGivesTheSameCampaign
                 ACaseThatFailsIsRecordedWithItsErrorAndTheOthersRun)
     add_test(NAME campaign.${check} COMMAND campaign_runs_test --gtest_filter=CampaignRuns.${check})

@@ -1,7 +1,8 @@
 // `avcosim campaign` end to end, as processes: 3 plants (18 cases) of 2 s each.
 //  - one process and `mpirun -np 2` write the same campaign.json;
-//  - a campaign killed (SIGKILL) after a few cases, or whose results file lost its end, and then
-//    resumed gives the campaign.json of the campaign run in one go;
+//  - a campaign killed (SIGKILL) after a few cases, a two-process one stopped and resumed in one
+//    process, or one whose results file lost its end, resumed, gives the campaign.json of the
+//    campaign run in one go;
 //  - a case whose unit cannot be loaded is recorded with its error, and the others still run.
 #include <nlohmann/json.hpp>
 
@@ -108,6 +109,27 @@ TEST(CampaignRuns, ResumingAfterAKillGivesTheSameCampaign) {
     EXPECT_EQ(text(killed / "campaign.json"), once);
     // The resumed run ran only what was missing.
     EXPECT_EQ(lines(killed / "cases-0.jsonl"), 18u);
+    fs::remove_all(folder);
+}
+
+TEST(CampaignRuns, ResumingInOneProcessAfterATwoProcessRunWasStoppedGivesTheSameCampaign) {
+    const auto folder = testFolder();
+    const std::string once = reference(folder);
+    const auto stopped = folder / "stopped";
+    const pid_t mpirun = start(with({MPIEXEC, "-np", "2", "--oversubscribe", "--allow-run-as-root"},
+                                    with(kCampaign, {"--output", stopped.string()})));
+    ASSERT_GT(mpirun, 0);
+    const auto recorded = [&] { return lines(stopped / "cases-0.jsonl") + lines(stopped / "cases-1.jsonl"); };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (recorded() < 4 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // SIGTERM: mpirun ends both ranks before it exits.
+    kill(mpirun, SIGTERM);
+    wait(mpirun);
+    ASSERT_FALSE(fs::exists(stopped / "campaign.json")) << "the campaign ended before it was stopped";
+    EXPECT_LT(recorded(), 18u);
+    ASSERT_EQ(run(with(kCampaign, {"--output", stopped.string(), "--resume"})), 0);
+    EXPECT_EQ(text(stopped / "campaign.json"), once);
     fs::remove_all(folder);
 }
 
