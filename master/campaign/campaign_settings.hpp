@@ -14,7 +14,7 @@
 namespace avcosim::campaign {
 
 // The default campaign (scripts/run-all.sh): 240 cases of the comparison study's length (30 s, scored
-// from 10 s), about 0.3 s of CPU each here: a few minutes in one process on this 2-core machine.
+// from 10 s), 0.2-0.35 s of CPU each here: under two minutes in one process on this 2-core machine.
 inline constexpr std::size_t kDefaultSamples = 40;
 inline constexpr double kDefaultStopTime = 30.0;
 
