@@ -38,6 +38,7 @@ ThreeCartPlantSettings everyPlantSetting() {
             .actuatorPole = awkward(1),
             .inputDelay = awkward(2),
             .delayBufferLength = 16,
+            .cartMass = {awkward(5), awkward(6), awkward(7)},
             .springStiffness = {awkward(3), awkward(4), awkward(5), awkward(6)},
             .springDamping = {awkward(7), awkward(8), awkward(0), awkward(1)},
             .sensorNoiseStd = awkward(2),
@@ -152,6 +153,7 @@ TEST(UnitSettings, ThePlantUnitHoldsExactlyTheSettingsValues) {
                                  .actuatorGain = 50.000000000000007,
                                  .actuatorPole = 1.0 / 3.0 * 150.0,
                                  .inputDelay = 0.0,
+                                 .cartMass = {1.0 / 3.0, std::nextafter(1.0, 2.0), 0.9},
                                  .springStiffness = {0.1, 2.0 / 3.0, std::nextafter(2.0, 3.0), 1.7},
                                  .springDamping = {1e-2 / 3.0, std::nextafter(0.01, 0.0), 0.012, 0.008},
                                  .sensorNoiseStd = 1e-3 / 7.0};
