@@ -7,11 +7,15 @@
 #include "master/campaign/controller_statistics.hpp"
 #include "master/campaign/results_log.hpp"
 
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace avcosim::campaign {
 
@@ -63,11 +67,45 @@ std::vector<CaseResult> allResults(FinishedCases finished, const std::vector<std
     return results;
 }
 
+// Runs the cases on `threads` threads, each taking the next case no thread has taken; every
+// result is appended to the log as it ends. Returns the results' lines (in the order they
+// ended). Throws what the log throws, once every thread has stopped.
+std::string runCases(const CaseRunner& runner, const std::vector<std::size_t>& cases, int threads, ResultsLog& log,
+                     CampaignProgress& progress) {
+    std::atomic<std::size_t> next{0};
+    std::mutex recording;  // the log, the lines, the progress
+    std::string lines;
+    std::exception_ptr error;
+    const auto work = [&] {
+        for (std::size_t k = next++; k < cases.size(); k = next++) {
+            const CaseResult result = runner.run(cases[k], false);
+            const std::lock_guard lock(recording);
+            try {
+                log.append(result);
+            } catch (...) {
+                if (!error) error = std::current_exception();
+                next = cases.size();  // a result that cannot be kept stops the run
+                return;
+            }
+            lines += toJson(result, true).dump() + "\n";
+            progress.caseDone();
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+        work();
+    }
+    if (error) std::rethrow_exception(error);
+    return lines;
+}
+
 }  // namespace
 
 void runCampaign(const CampaignSettings& settings, const std::filesystem::path& folder, bool resume,
-                 const MpiSession& session) {
+                 const MpiSession& session, int threads) {
     settings.validate();
+    if (threads < 1) throw std::invalid_argument("--threads must be at least 1");
     const std::size_t total = caseCount(settings.samples);
     // Every rank reads what is there before rank 0 writes anything.
     FinishedCases finished = earlierCases(settings, folder, resume);
@@ -91,13 +129,7 @@ void runCampaign(const CampaignSettings& settings, const std::filesystem::path& 
     CampaignProgress progress(mine.size(), session.size() == 1 ? std::string("campaign")
                                                                : "campaign rank " + std::to_string(session.rank()) +
                                                                      "/" + std::to_string(session.size()));
-    std::string lines;
-    for (const std::size_t index : mine) {
-        const CaseResult result = runner.run(index, false);
-        log.append(result);
-        lines += toJson(result, true).dump() + "\n";
-        progress.caseDone();
-    }
+    const std::string lines = runCases(runner, mine, threads, log, progress);
     progress.finish();
     const std::vector<std::string> gathered = session.gatherToRoot(lines);
     if (session.rank() != 0) return;

@@ -16,6 +16,8 @@ void CampaignCommand::add(CLI::App& app) {
     command_->add_option("--stop-time", settings_.stopTime, "length of every co-simulation in s (at least 1)");
     command_->add_option("--springs", springs_, "independent (each spring and damper its own k and b) or tied");
     command_->add_option("--output", output_, "campaign folder");
+    command_->add_option("--threads", threads_, "threads per process, each running cases")
+        ->check(CLI::PositiveNumber);
     command_->add_flag("--resume", resume_, "continue the campaign in the folder, skipping its finished cases");
     command_->add_option("--case", case_, "run this case alone (with its open loop), keeping its record");
 }
@@ -28,7 +30,7 @@ int CampaignCommand::run() const {
         if (case_) {
             if (session.rank() == 0) runSingleCase(settings, output_, *case_);
         } else {
-            runCampaign(settings, output_, resume_, session);
+            runCampaign(settings, output_, resume_, session, threads_);
         }
     } catch (const std::exception& e) {
         if (session.size() == 1) throw;

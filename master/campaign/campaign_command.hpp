@@ -27,6 +27,7 @@ private:
     std::string springs_ = "independent";
     std::string output_ = "results/campaign";
     bool resume_ = false;
+    int threads_ = 1;
     std::optional<std::size_t> case_;
 };
 

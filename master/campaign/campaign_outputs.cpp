@@ -143,6 +143,7 @@ std::string writeParameterPlots(const std::filesystem::path& folder, const Campa
     std::vector<nlohmann::ordered_json> parameters;
     for (const PlantSample& p : record.plants) parameters.push_back(toJson(p));
     const nlohmann::ordered_json nominal = toJson(record.nominal);
+    std::vector<master::TimePlot> plots;
     std::string lines;
     for (const auto& [name, nominalValue] : nominal.items()) {
         std::vector<double> values;
@@ -162,11 +163,12 @@ std::string writeParameterPlots(const std::filesystem::path& folder, const Campa
         plot.xLabel = name + " (nominal " + format(nominalValue.get<double>(), "%g") + ")";
         plot.points = true;
         for (const auto& [series, values] : columns) plot.series.push_back({csv, series, series});
-        const auto failure = master::drawTimePlot(plot);
-        lines += failure ? "- " + name + ": not drawn: " + *failure + "\n"
-                         : "- [" + name + "](attenuation_vs/" + name + ".png)\n";
+        plots.push_back(std::move(plot));
+        lines += "- [" + name + "](attenuation_vs/" + name + ".png)\n";
     }
-    return "Attenuation against each sampled parameter (a dot per plant with both runs stable):\n\n" + lines;
+    const std::string intro = "Attenuation against each sampled parameter (a dot per plant with both runs stable):\n\n";
+    if (const auto failure = master::drawTimePlots(plots)) return intro + "Not drawn: " + *failure + "\n";
+    return intro + lines;
 }
 
 void writeSummary(const std::filesystem::path& folder, const CampaignRecord& record,

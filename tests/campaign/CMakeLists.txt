@@ -11,8 +11,9 @@ if(TARGET avcosim_campaign)
   target_compile_definitions(campaign_runs_test PRIVATE AVCOSIM_EXE="$<TARGET_FILE:avcosim>"
     MPIEXEC="${MPIEXEC_EXECUTABLE}" AVCOSIM_FMU_DIR="${AVCOSIM_FMU_DIR}")
   add_dependencies(campaign_runs_test avcosim)
-  foreach(check OneProcessAndTwoWriteTheSameCampaign ResumingAfterAKillGivesTheSameCampaign
-                ResumingInOneProcessAfterATwoProcessRunWasStoppedGivesTheSameCampaign
+  foreach(check OneProcessAndTwoWriteTheSameCampaign OneThreadAndTwoWriteTheSameCampaign
+                ResumingAfterAKillGivesTheSameCampaign
+                ResumingInOneProcessAfterBothRanksOfATwoProcessRunWereKilledGivesTheSameCampaign
                 ResumingAfterATruncatedResultsFileGivesTheSameCampaign
                 ACaseThatFailsIsRecordedWithItsErrorAndTheOthersRun)
     add_test(NAME campaign.${check} COMMAND campaign_runs_test --gtest_filter=CampaignRuns.${check})

@@ -1,8 +1,8 @@
 // `avcosim campaign` end to end, as processes: 3 plants (18 cases) of 2 s each.
-//  - one process and `mpirun -np 2` write the same campaign.json;
-//  - a campaign killed (SIGKILL) after a few cases, a two-process one stopped and resumed in one
-//    process, or one whose results file lost its end, resumed, gives the campaign.json of the
-//    campaign run in one go;
+//  - one process and `mpirun -np 2` write the same campaign.json, and so do one thread and two;
+//  - a campaign killed (SIGKILL) after a few cases, a two-process one whose ranks were killed,
+//    resumed in one process, or one whose results file lost its end, resumed, gives the
+//    campaign.json of the campaign run in one go;
 //  - a case whose unit cannot be loaded is recorded with its error, and the others still run.
 #include <nlohmann/json.hpp>
 
@@ -56,6 +56,15 @@ int wait(pid_t pid) {
 
 int run(const std::vector<std::string>& command) { return wait(start(command)); }
 
+// The process's children (Linux: /proc/<pid>/task/<pid>/children).
+std::vector<pid_t> childrenOf(pid_t pid) {
+    const std::string id = std::to_string(pid);
+    std::ifstream in("/proc/" + id + "/task/" + id + "/children");
+    std::vector<pid_t> children;
+    for (pid_t child = 0; in >> child;) children.push_back(child);
+    return children;
+}
+
 std::string text(const fs::path& file) {
     std::ifstream in(file);
     std::stringstream s;
@@ -90,6 +99,15 @@ TEST(CampaignRuns, OneProcessAndTwoWriteTheSameCampaign) {
     fs::remove_all(folder);
 }
 
+TEST(CampaignRuns, OneThreadAndTwoWriteTheSameCampaign) {
+    const auto folder = testFolder();
+    const std::string one = reference(folder);
+    ASSERT_FALSE(one.empty());
+    ASSERT_EQ(run(with(kCampaign, {"--threads", "2", "--output", (folder / "threads").string()})), 0);
+    EXPECT_EQ(text(folder / "threads" / "campaign.json"), one);
+    fs::remove_all(folder);
+}
+
 TEST(CampaignRuns, ResumingAfterAKillGivesTheSameCampaign) {
     const auto folder = testFolder();
     const std::string once = reference(folder);
@@ -112,7 +130,7 @@ TEST(CampaignRuns, ResumingAfterAKillGivesTheSameCampaign) {
     fs::remove_all(folder);
 }
 
-TEST(CampaignRuns, ResumingInOneProcessAfterATwoProcessRunWasStoppedGivesTheSameCampaign) {
+TEST(CampaignRuns, ResumingInOneProcessAfterBothRanksOfATwoProcessRunWereKilledGivesTheSameCampaign) {
     const auto folder = testFolder();
     const std::string once = reference(folder);
     const auto stopped = folder / "stopped";
@@ -123,10 +141,13 @@ TEST(CampaignRuns, ResumingInOneProcessAfterATwoProcessRunWasStoppedGivesTheSame
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (recorded() < 4 && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    // SIGTERM: mpirun ends both ranks before it exits.
-    kill(mpirun, SIGTERM);
+    // SIGKILL to both ranks (mpirun's children) at once, then to mpirun: no rank writes after it.
+    const std::vector<pid_t> ranks = childrenOf(mpirun);
+    EXPECT_EQ(ranks.size(), 2u);
+    for (const pid_t rank : ranks) kill(rank, SIGKILL);
+    kill(mpirun, SIGKILL);
     wait(mpirun);
-    ASSERT_FALSE(fs::exists(stopped / "campaign.json")) << "the campaign ended before it was stopped";
+    ASSERT_FALSE(fs::exists(stopped / "campaign.json")) << "the campaign ended before it was killed";
     EXPECT_LT(recorded(), 18u);
     ASSERT_EQ(run(with(kCampaign, {"--output", stopped.string(), "--resume"})), 0);
     EXPECT_EQ(text(stopped / "campaign.json"), once);

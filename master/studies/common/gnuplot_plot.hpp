@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,9 @@ struct TimePlot {
 // Draws the plot; returns the reason when it could not (gnuplot missing or failing, unknown
 // column), so that a study can say so in its report and still write everything else.
 std::optional<std::string> drawTimePlot(const TimePlot& plot);
+
+// Draws the plots with one run of gnuplot (each still with its own script beside its PNG); returns
+// the reason when it could not draw them all, as drawTimePlot.
+std::optional<std::string> drawTimePlots(std::span<const TimePlot> plots);
 
 }  // namespace avcosim::master
