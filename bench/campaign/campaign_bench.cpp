@@ -1,6 +1,7 @@
 // Throughput of `avcosim campaign` as a whole command (MPI start-up, the controllers' design, the
 // cases, the gathering and the products): cases per second on 1 and on 2 processes (mpirun), and
-// the parallel efficiency rate(2) / (2 rate(1)). The campaign: kPlants plants, kStopTime s each.
+// the parallel efficiency rate(2) / (2 rate(1)); and on 1 process with 2 threads. The campaign:
+// kPlants plants, kStopTime s each.
 // Assumes a machine with at least 2 free cores; a loaded machine lowers the 2-process figure, which
 // the CPU seconds per case (all processes together) tell apart from the campaign's own overhead.
 #include <benchmark/benchmark.h>
@@ -23,7 +24,7 @@ constexpr int kPlants = 8;
 constexpr const char* kStopTime = "30";  // the default campaign's cases
 constexpr int kCases = kPlants * 6;  // 3 controllers (open loop included) x 2 disturbances
 
-std::map<int, double> casesPerSecond, cpuPerCase;  // by process count
+std::map<std::pair<int, int>, double> casesPerSecond, cpuPerCase;  // by (processes, threads)
 
 // CPU seconds of the children waited for so far (mpirun and, through it, its ranks).
 double childrenCpuSeconds() {
@@ -46,31 +47,34 @@ bool runCommand(const std::vector<std::string>& command) {
 }
 
 void BM_Campaign(benchmark::State& state) {
-    const int processes = static_cast<int>(state.range(0));
-    const auto folder = std::filesystem::temp_directory_path() / ("avcosim_campaign_bench_" + std::to_string(processes));
+    const int processes = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+    const std::pair key{processes, threads};
+    const auto folder = std::filesystem::temp_directory_path() /
+                        ("avcosim_campaign_bench_" + std::to_string(processes) + "_" + std::to_string(threads));
     for (auto _ : state) {
         std::filesystem::remove_all(folder);
         const double cpuBefore = childrenCpuSeconds();
         const auto start = std::chrono::steady_clock::now();
         const bool ok = runCommand({MPIEXEC, "-np", std::to_string(processes), "--oversubscribe", "--allow-run-as-root",
                                     AVCOSIM_EXE, "campaign", "--samples", std::to_string(kPlants), "--stop-time",
-                                    kStopTime, "--output", folder.string()});
+                                    kStopTime, "--threads", std::to_string(threads), "--output", folder.string()});
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!ok) {
             state.SkipWithError("avcosim campaign failed");
             break;
         }
         state.SetIterationTime(seconds);
-        casesPerSecond[processes] = kCases / seconds;
+        casesPerSecond[key] = kCases / seconds;
         state.counters["cases_per_s"] = kCases / seconds;
         state.counters["s_per_case"] = seconds / kCases;
         // CPU per case: what the cases cost whatever else the machine runs.
-        cpuPerCase[processes] = (childrenCpuSeconds() - cpuBefore) / kCases;
-        state.counters["cpu_s_per_case"] = cpuPerCase[processes];
+        cpuPerCase[key] = (childrenCpuSeconds() - cpuBefore) / kCases;
+        state.counters["cpu_s_per_case"] = cpuPerCase[key];
     }
     std::filesystem::remove_all(folder);
 }
-BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+// Arguments: processes, threads per process.
+BENCHMARK(BM_Campaign)->Args({1, 1})->Args({2, 1})->Args({1, 2})->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 
 }  // namespace
 
@@ -78,11 +82,16 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    if (casesPerSecond.contains(1) && casesPerSecond.contains(2)) {
+    const std::pair one{1, 1}, twoProcesses{2, 1}, twoThreads{1, 2};
+    if (casesPerSecond.contains(one) && casesPerSecond.contains(twoProcesses)) {
         std::printf("campaign of %d cases: %.2f cases/s on 1 process, %.2f on 2, parallel efficiency %.0f %%\n", kCases,
-                    casesPerSecond[1], casesPerSecond[2], 100.0 * casesPerSecond[2] / (2.0 * casesPerSecond[1]));
-        std::printf("CPU per case: %.3f s on 1 process, %.3f s on 2 (the work's efficiency %.0f %%)\n", cpuPerCase[1],
-                    cpuPerCase[2], 100.0 * cpuPerCase[1] / cpuPerCase[2]);
+                    casesPerSecond[one], casesPerSecond[twoProcesses],
+                    100.0 * casesPerSecond[twoProcesses] / (2.0 * casesPerSecond[one]));
+        std::printf("CPU per case: %.3f s on 1 process, %.3f s on 2 (the work's efficiency %.0f %%)\n", cpuPerCase[one],
+                    cpuPerCase[twoProcesses], 100.0 * cpuPerCase[one] / cpuPerCase[twoProcesses]);
     }
+    if (casesPerSecond.contains(one) && casesPerSecond.contains(twoThreads))
+        std::printf("1 process, 2 threads: %.2f cases/s, parallel efficiency %.0f %%\n", casesPerSecond[twoThreads],
+                    100.0 * casesPerSecond[twoThreads] / (2.0 * casesPerSecond[one]));
     return 0;
 }
