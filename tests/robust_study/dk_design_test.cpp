@@ -85,7 +85,9 @@ TEST(PackedDesignRecord, DescribesThePackedControllers) {
 // Each packed mixed design (D-G-K on Annex A's model, D-K weighted towards mixed mu on the
 // accelerations with force terms, and the truncation of each) has robust-performance mixed mu
 // below 1 by the bound it was chosen by: AB13MD's upper bound, k and b as real scalars, on the
-// analysis grid, on the model it was designed on.
+// analysis grid, on the model it was designed on. Only on the grid: between its points that bound
+// exceeds 1 for each of them (the robust study's peak table, core/robust/mu_peak), which is why
+// the study also reports the full-scaling and lower bounds.
 struct PackedMixedDesign {
     const char* key;
     AccelerationModel model;
