@@ -12,8 +12,8 @@
 // true responses. Then the peak resident memory of the process before and after one run ten times
 // as long, against what that run keeps in memory: nothing else should grow with the length of a
 // run. Figures are printed, not asserted.
+#include "bench/adaptive/true_path_file.hpp"
 #include "bench/master/step_loop_timing.hpp"
-#include "core/adaptive/fir_file.hpp"
 #include "core/adaptive/study_sample_rate.hpp"
 #include "master/studies/adaptive/control_loops.hpp"
 #include "master/studies/common/control_cases.hpp"
@@ -32,13 +32,6 @@ namespace {
 constexpr std::size_t kSecondaryTaps = 800, kCouplingTaps = 1600, kModelTaps = 800;
 constexpr int kNoiseSeed = 11;
 constexpr int kRepeats = 3;
-
-std::string writeTrueResponse(const std::filesystem::path& folder, const std::string& key, std::size_t taps) {
-    const auto file = folder / (key + ".json");
-    avcosim::adaptive::writeFirFile(file, {trueImpulseResponse(plantPath(key), taps),
-                                           avcosim::adaptive::studySampleRate});
-    return file.string();
-}
 
 TimeGrid gridOf(const RunRequest& request) {
     return TimeGrid(request.experiment.startTime.value_or(0.0), request.experiment.stopTime.value(),
@@ -61,8 +54,8 @@ double coreSecondsPerSample(const ControlCase& c, const LoopTiming& timing) {
 int main() {
     const auto folder = std::filesystem::temp_directory_path() / "avcosim_adaptive_loop_bench";
     std::filesystem::create_directories(folder);
-    const std::string secondary = writeTrueResponse(folder, "secondary", kSecondaryTaps);
-    const std::string coupling = writeTrueResponse(folder, "coupling", kCouplingTaps);
+    const std::string secondary = avcosim::bench::writeTruePathFile(folder, "secondary", kSecondaryTaps);
+    const std::string coupling = avcosim::bench::writeTruePathFile(folder, "coupling", kCouplingTaps);
     const LoopTiming timing{20.0, 2.0};  // 32 000 steps, controller enabled after 2 s
     const double period = 1.0 / avcosim::adaptive::studySampleRate;
     std::printf("microseconds per 1/1600 s sample (step loop only)\n");
