@@ -45,6 +45,7 @@ public:
     void output(const Eigen::Ref<const Eigen::VectorXd>& input, Eigen::Ref<Eigen::VectorXd> out) const;
 
     const StateSpace& system() const { return *system_; }
+    const std::shared_ptr<const StateSpace>& sharedSystem() const { return system_; }
     const Eigen::VectorXd& state() const { return x_; }
     void setState(const Eigen::Ref<const Eigen::VectorXd>& x);
 

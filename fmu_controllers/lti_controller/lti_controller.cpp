@@ -70,8 +70,7 @@ public:
                                          (system.isDiscrete() ? "discrete, sample time " + std::to_string(system.sampleTime) + " s"
                                                               : std::string("continuous")));
         nStates_ = static_cast<int>(system.states());
-        stepper_.emplace(model);
-        model_ = std::move(model);
+        stepper_.emplace(std::move(model));
         time_ = startTime;
         u_.fill(0.0);
         computeOutputs();
@@ -88,7 +87,7 @@ public:
     void doStep(double t, double h) override {
         try {
             // The exact map changes only with h; instances of the same controller share it.
-            if (!stepper_->isPreparedFor(h)) stepper_->prepare(sharedStepMap(model_, h));
+            if (!stepper_->isPreparedFor(h)) stepper_->prepare(sharedStepMap(stepper_->sharedSystem(), h));
         } catch (const std::invalid_argument& e) {
             throw fmi::UnitError(kUnitName + ": " + e.what());
         }
@@ -125,7 +124,6 @@ private:
     std::string controllerFile_ = AVCOSIM_CONTROLLER_FILE;
     double enableTime_ = 0.0;
     int nStates_ = 0;
-    std::shared_ptr<const lti::StateSpace> model_;
     std::optional<lti::HeldInputStepper> stepper_;
     double time_ = 0.0;
 };

@@ -85,14 +85,13 @@ public:
         excitation_ = noise_(rng_);
     }
 
-    void doStep(double, double h) override {
-        const int samples = samplesInStep(h, "NlmsIdentifier");
-        for (int i = 0; i < samples; ++i) {
+    void doStep(double t, double h) override {
+        runSamples(t, h, "NlmsIdentifier", [this](double) {
             error_ = nlms_->adapt(excitation_, response_);
             if (nlms_->status() != adaptive::FilterStatus::running) excitation_ = error_ = 0.0;
             requireRunning(nlms_->status(), nlms_->message());
             excitation_ = noise_(rng_);
-        }
+        });
         if (!truth_.empty()) misalignment_ = adaptive::misalignmentDb(nlms_->weights(), truth_);
     }
 
